@@ -1,0 +1,23 @@
+//! foon: a toolkit for FOON (functional object-oriented network) annotations.
+//!
+//! The pipeline, one module a stage: [`syntax`] (lexer, lossless parser, printer) → [`model`]
+//! (interned objects, units, networks) → [`lint`] / [`fmt`] → [`output`]. Every command of the
+//! binary is a library function here; `main.rs` only parses arguments and sets exit codes.
+
+pub mod convert;
+pub mod diagnostic;
+pub mod fmt;
+pub mod json;
+pub mod lint;
+pub mod model;
+pub mod motions;
+pub mod output;
+pub mod source;
+pub mod syntax;
+pub mod workspace;
+
+pub use diagnostic::{Diagnostic, Severity, Summary};
+pub use fmt::format_source;
+pub use lint::{LintReport, lint};
+pub use source::{FileId, Source, SourceDb, Span};
+pub use syntax::parse;

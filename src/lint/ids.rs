@@ -1,0 +1,98 @@
+//! Indexed-dialect rules: ids (`O278`, `S41`, `M92`) must map one-to-one to labels, within a file
+//! and across the files of one run.
+
+use super::FileInput;
+use crate::diagnostic::Diagnostic;
+use crate::source::{FileId, Span};
+use crate::syntax::ast::{LineKind, Tag};
+use rustc_hash::{FxHashMap, FxHashSet};
+
+/// One id use: which kind of line, the number, the label it names, and where.
+#[derive(Debug, Clone)]
+pub struct IdUse {
+    pub kind: char,
+    pub id: u32,
+    pub label: String,
+    pub file: FileId,
+    pub span: Span,
+}
+
+/// Checks the id usage of one file and returns the id uses to check across files. A file whose
+/// tags all carry the same digit gets one F603 and no id checks.
+pub fn check_file(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<IdUse> {
+    let mut uses = Vec::new();
+    let mut without: FxHashMap<char, (usize, Span)> = FxHashMap::default();
+    let mut with: FxHashMap<char, usize> = FxHashMap::default();
+    for line in &input.syntax.lines {
+        let (kind, tag, label): (char, &Tag, Option<Span>) = match &line.kind {
+            LineKind::Object(o) => ('O', &o.tag, o.label),
+            LineKind::State(s) => ('S', &s.tag, s.name),
+            LineKind::Motion(m) => ('M', &m.tag, m.label),
+            _ => continue,
+        };
+        match tag.number {
+            Some((id, span)) => {
+                *with.entry(kind).or_default() += 1;
+                if let Some(label) = label {
+                    uses.push(IdUse { kind, id, label: input.text(label).to_string(), file: input.file, span: span.cover(label) });
+                }
+            }
+            None => {
+                let entry = without.entry(kind).or_insert((0, line.span));
+                entry.0 += 1;
+            }
+        }
+    }
+    let distinct: FxHashSet<u32> = uses.iter().map(|u| u.id).collect();
+    let labels: FxHashSet<(char, &str)> = uses.iter().map(|u| (u.kind, u.label.as_str())).collect();
+    if distinct.len() == 1 && labels.len() > 2 && without.is_empty() {
+        let digit = uses[0].id;
+        out.push(
+            input
+                .diagnostic("F603", uses[0].span, format!("every tag carries the digit {digit}: not ids"))
+                .with_label("and so do all other lines")
+                .with_note(format!("{} lines; the digits are ignored and no id checks run on this file", uses.len()))
+                .with_help("drop the digits: `O⇥label`, `S⇥state`, `M⇥motion`"),
+        );
+        return Vec::new();
+    }
+    for (kind, (count, first)) in &without {
+        if let Some(&ids) = with.get(kind) {
+            out.push(
+                input
+                    .diagnostic("F604", *first, format!("{count} `{kind}` lines without an id, {ids} with"))
+                    .with_label("first line without an id")
+                    .with_help("give every line of the file an id, or none"),
+            );
+        }
+    }
+    uses
+}
+
+/// F601 and F602 over all id uses of a run, in file order. Each conflicting pair is reported
+/// once, at its first use, so a file with one slip gets one finding, not one per line.
+pub fn check_run(uses: &[IdUse], out: &mut Vec<Diagnostic>) {
+    let mut by_id: FxHashMap<(char, u32), &IdUse> = FxHashMap::default();
+    let mut by_label: FxHashMap<(char, &str), &IdUse> = FxHashMap::default();
+    let mut reported: FxHashSet<(char, u32, &str)> = FxHashSet::default();
+    for u in uses {
+        let first = *by_id.entry((u.kind, u.id)).or_insert(u);
+        if first.label != u.label && reported.insert((u.kind, u.id, u.label.as_str())) {
+            out.push(
+                Diagnostic::new("F601", u.file, u.span, format!("id {}{} names `{}` here and `{}` before", u.kind, u.id, u.label, first.label))
+                    .with_label("second label for this id")
+                    .with_secondary(first.file, first.span, "first label")
+                    .with_help(format!("use one label for {}{}, or give `{}` its own id", u.kind, u.id, u.label)),
+            );
+        }
+        let first = *by_label.entry((u.kind, u.label.as_str())).or_insert(u);
+        if first.id != u.id && reported.insert((u.kind, u.id, u.label.as_str())) {
+            out.push(
+                Diagnostic::new("F602", u.file, u.span, format!("`{}` has id {}{} here and {}{} before", u.label, u.kind, u.id, u.kind, first.id))
+                    .with_label("second id for this label")
+                    .with_secondary(first.file, first.span, "first id")
+                    .with_help(format!("write {}{}", u.kind, first.id)),
+            );
+        }
+    }
+}

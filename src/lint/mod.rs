@@ -1,0 +1,149 @@
+//! `foon lint`: the rules, run over parsed files. Rules see parsed data and return diagnostics;
+//! reading files and printing results happen elsewhere.
+
+pub mod ids;
+pub mod motions;
+pub mod objects;
+pub mod registry;
+pub mod structure;
+pub mod style;
+pub mod units;
+pub mod values;
+
+use crate::diagnostic::{Diagnostic, Severity, Summary};
+use crate::model::{FunctionalUnit, Network, lower_file};
+use crate::source::{FileId, Source, SourceDb, Span};
+use crate::syntax::{self, SyntaxFile};
+
+/// What a per-file rule sees: the source, its syntax tree and its model units.
+pub struct FileInput<'a> {
+    pub file: FileId,
+    pub source: &'a Source,
+    pub syntax: &'a SyntaxFile,
+    pub network: &'a Network,
+    /// For each syntax unit, the index of its model unit in `network`.
+    pub units: &'a [Option<usize>],
+}
+
+impl<'a> FileInput<'a> {
+    pub fn diagnostic(&self, code: &'static str, span: Span, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::new(code, self.file, span, message)
+    }
+
+    pub fn text(&self, span: Span) -> &'a str {
+        self.source.slice(span)
+    }
+
+    pub fn line_number(&self, span: Span) -> usize {
+        self.source.line_col(span.start as usize).0
+    }
+
+    pub fn model_units(&self) -> impl Iterator<Item = &'a FunctionalUnit> + '_ {
+        self.units.iter().flatten().map(|&i| &self.network.units[i])
+    }
+}
+
+/// Everything lint found in one run.
+#[derive(Debug, Clone, Default)]
+pub struct LintReport {
+    pub diagnostics: Vec<Diagnostic>,
+    pub files: usize,
+}
+
+impl LintReport {
+    pub fn summary(&self) -> Summary {
+        Summary::count(self.files, &self.diagnostics)
+    }
+
+    /// Whether the run fails: any error, or any warning when warnings are denied.
+    pub fn fails(&self, deny_warnings: bool) -> bool {
+        self.diagnostics.iter().any(|d| d.severity == Severity::Error || (deny_warnings && d.severity == Severity::Warning))
+    }
+}
+
+/// What a lint run may be given besides the files.
+#[derive(Debug, Clone, Default)]
+pub struct LintOptions {
+    /// The success-rate file (`--motions`): every motion used must have a rate.
+    pub rates: Option<crate::motions::RateTable>,
+}
+
+/// Lints one FOON text file: parse diagnostics plus every per-file rule.
+pub fn lint_text(source: &Source, file: FileId, network: &mut Network) -> (Vec<Diagnostic>, Vec<ids::IdUse>) {
+    lint_text_with(source, file, network, &LintOptions::default())
+}
+
+pub fn lint_text_with(
+    source: &Source,
+    file: FileId,
+    network: &mut Network,
+    options: &LintOptions,
+) -> (Vec<Diagnostic>, Vec<ids::IdUse>) {
+    let parsed = syntax::parse(source, file);
+    if let Some(not_foon) = not_foon_text(&parsed, source, file) {
+        return (vec![not_foon], Vec::new());
+    }
+    let units = lower_file(&parsed.file, source, file, network);
+    let mut diagnostics = parsed.diagnostics;
+    let input = FileInput { file, source, syntax: &parsed.file, network, units: &units };
+    structure::check(&input, &mut diagnostics);
+    values::check(&input, &mut diagnostics);
+    objects::check(&input, &mut diagnostics);
+    units::check(&input, &mut diagnostics);
+    style::check(&input, &mut diagnostics);
+    if let Some(rates) = &options.rates {
+        motions::check(&input, rates, &mut diagnostics);
+    }
+    let id_uses = ids::check_file(&input, &mut diagnostics);
+    (diagnostics, id_uses)
+}
+
+/// One F110 for a file with unknown lines and no FOON line at all, instead of one F101 a line.
+fn not_foon_text(parsed: &syntax::Parsed, source: &Source, file: FileId) -> Option<Diagnostic> {
+    use crate::syntax::ast::LineKind;
+    let lines = &parsed.file.lines;
+    let foon = lines.iter().any(|l| matches!(l.kind, LineKind::Object(_) | LineKind::State(_) | LineKind::Motion(_) | LineKind::Separator));
+    let first_unknown = lines.iter().find(|l| matches!(l.kind, LineKind::Unknown))?;
+    if foon {
+        return None;
+    }
+    let unknown = lines.iter().filter(|l| matches!(l.kind, LineKind::Unknown)).count();
+    let _ = source;
+    Some(
+        Diagnostic::new("F110", file, first_unknown.span, "not a FOON file")
+            .with_label("no line of this file is an object, state, motion or `//`")
+            .with_note(format!("{unknown} lines read, none of them FOON"))
+            .with_help("lint FOON subgraphs, networks, rate files and JSON; leave other files out"),
+    )
+}
+
+/// Lints every source of a run: `.json` files by shape and schema, success-rate files as such,
+/// the rest as FOON text, then the checks that span files. Diagnostics come sorted by file and
+/// position.
+pub fn lint(db: &SourceDb) -> LintReport {
+    lint_with(db, &LintOptions::default())
+}
+
+pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
+    let mut network = Network::new();
+    let mut diagnostics = Vec::new();
+    let mut id_uses = Vec::new();
+    for (file, source) in db.iter() {
+        if is_json(&source.name) {
+            diagnostics.extend(crate::json::lint(source, file));
+        } else if crate::motions::looks_like_rate_file(&source.text) {
+            diagnostics.extend(crate::motions::parse_rates(source, file).1);
+        } else {
+            let (found, uses) = lint_text_with(source, file, &mut network, options);
+            diagnostics.extend(found);
+            id_uses.extend(uses);
+        }
+    }
+    ids::check_run(&id_uses, &mut diagnostics);
+    diagnostics.sort_by_key(|d| (d.file, d.span.start, d.span.end, d.code));
+    LintReport { diagnostics, files: db.len() }
+}
+
+pub fn is_json(name: &str) -> bool {
+    name.rsplit('.').next().is_some_and(|ext| ext.eq_ignore_ascii_case("json"))
+}

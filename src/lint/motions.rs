@@ -1,0 +1,41 @@
+//! Motion rules (with `--motions`): every motion used has a rate, and weighted-FOON rates agree
+//! with the file.
+
+use super::FileInput;
+use crate::diagnostic::Diagnostic;
+use crate::motions::RateTable;
+use crate::syntax::ast::LineKind;
+
+pub fn check(input: &FileInput, rates: &RateTable, out: &mut Vec<Diagnostic>) {
+    for line in &input.syntax.lines {
+        let LineKind::Motion(motion) = &line.kind else { continue };
+        let Some(label) = motion.label else { continue };
+        let name = input.text(label);
+        let lookup = if motion.composite.is_some() { format!("{name}*") } else { name.to_string() };
+        let Some(entry) = rates.entry(&lookup) else {
+            let mut d = input
+                .diagnostic("F905", label, format!("motion `{name}` has no success rate"))
+                .with_label("not in the success-rate file");
+            if let Some(suggestion) = rates.suggest(name) {
+                d = d.with_help(format!("did you mean `{suggestion}`?"));
+            } else {
+                d = d.with_help(format!("add a line `{name}⇥RATE` to the success-rate file"));
+            }
+            out.push(d);
+            continue;
+        };
+        if let Some(rate_span) = motion.rate {
+            if let Ok(rate) = input.text(rate_span).parse::<f64>() {
+                if (rate - entry.rate).abs() > 1e-9 {
+                    out.push(
+                        input
+                            .diagnostic("F906", rate_span, format!("rate {rate} differs from the file's {} for `{name}`", entry.rate))
+                            .with_label("weighted-FOON rate")
+                            .with_secondary(rates.file, entry.line_span, "the success-rate file says")
+                            .with_note("planning uses the file's rate"),
+                    );
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,316 @@
+//! The rule registry: every diagnostic code, once, with its default severity and documentation.
+//! `foon explain` prints from here and docs/rules.md is generated from it (a test keeps the two
+//! in step).
+
+use crate::diagnostic::Severity;
+use Severity::*;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    Syntax,
+    Structure,
+    Values,
+    Objects,
+    Units,
+    Ids,
+    Style,
+    Json,
+    Vocabulary,
+    Motions,
+}
+
+impl Family {
+    pub fn title(self) -> &'static str {
+        match self {
+            Family::Syntax => "Syntax",
+            Family::Structure => "Structure",
+            Family::Values => "Values",
+            Family::Objects => "Objects",
+            Family::Units => "Units",
+            Family::Ids => "Indexed dialect",
+            Family::Style => "Style",
+            Family::Json => "JSON",
+            Family::Vocabulary => "Vocabulary",
+            Family::Motions => "Motions",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Rule {
+    pub code: &'static str,
+    pub name: &'static str,
+    pub family: Family,
+    pub severity: Severity,
+    pub summary: &'static str,
+    /// Why it matters, then a bad and a good example (`⇥` shown as a real TAB in the docs).
+    pub explanation: &'static str,
+    pub bad: &'static str,
+    pub good: &'static str,
+}
+
+macro_rules! rule {
+    ($code:literal, $name:literal, $family:ident, $severity:ident, $summary:literal, $explanation:literal, $bad:literal, $good:literal) => {
+        Rule {
+            code: $code,
+            name: $name,
+            family: Family::$family,
+            severity: $severity,
+            summary: $summary,
+            explanation: $explanation,
+            bad: $bad,
+            good: $good,
+        }
+    };
+}
+
+pub static RULES: &[Rule] = &[
+    rule!("F101", "unknown-line-tag", Syntax, Error,
+        "A line starts with something other than `O`, `S`, `M`, `//` or `#`.",
+        "Every line of a FOON file is an object, a state, a motion, a unit separator or a comment. Anything else is skipped by every FOON reader, so the information on it is lost.",
+        "O\tegg\t1\nStatus\tcracked\n", "O\tegg\t1\nS\tcracked\n"),
+    rule!("F102", "missing-field", Syntax, Error,
+        "A line lacks a field it needs: a label, or the end time of a motion.",
+        "An `O`, `S` or `M` line without its label says nothing; a motion with a start but no end time cannot be placed in the video.",
+        "O\nM\tpour\t0:10\n", "O\tbowl\t0\nM\tpour\t0:10\t0:14\n"),
+    rule!("F103", "malformed-field", Syntax, Error,
+        "A field is not what its position calls for: an extra field, a related value without brackets, text after `//`.",
+        "Readers split lines at TABs and take fields by position; an unexpected field is silently dropped by them, or shifts the meaning of the fields after it.",
+        "S\tin\tbowl\n", "S\tin\t[bowl]\n"),
+    rule!("F104", "unclosed-bracket", Syntax, Error,
+        "A `[`, `{` or `<` is not closed.",
+        "An unclosed bracket makes readers take the rest of the field, or nothing, as the value. The corpus has real cases (`{salt,pepper`, `<Assumed`).",
+        "S\tcontains\t{salt,pepper\n", "S\tcontains\t{pepper,salt}\n"),
+    rule!("F105", "empty-bracket", Syntax, Error,
+        "`[]` or `{}` with nothing inside.",
+        "A relation to nothing is not a state; write the plain state, or name the object or ingredients.",
+        "S\tin\t[]\n", "S\tin\t[bowl]\n"),
+    rule!("F106", "stray-comma", Syntax, Error,
+        "An ingredient list has a comma before the first item, after the last, or two in a row.",
+        "A stray comma makes readers that split at commas see an ingredient with an empty name.",
+        "S\tcontains\t{egg,,milk}\n", "S\tcontains\t{egg,milk}\n"),
+    rule!("F107", "empty-label", Syntax, Error,
+        "A label field is present but empty.",
+        "An object, state or motion with an empty label is equal to every other empty one, so merging and planning treat unrelated things as one.",
+        "O\t\t1\n", "O\tegg\t1\n"),
+    rule!("F108", "invalid-utf8", Syntax, Error,
+        "The file has bytes that are not UTF-8.",
+        "Labels with invalid bytes cannot be compared or printed reliably. The bytes are read as U+FFFD so that the rest of the file is still checked.",
+        "O\tcr\\xE8me\t1   (a Latin-1 byte)\n", "O\tcrème\t1\n"),
+    rule!("F109", "control-character", Syntax, Error,
+        "A control character (other than TAB and the line end) or a lone carriage return.",
+        "Invisible characters make two labels that look alike differ.",
+        "O\tegg\\x07\t1\n", "O\tegg\t1\n"),
+    rule!("F110", "not-foon-text", Syntax, Error,
+        "A `.txt` file has no FOON line at all (no `O`, `S`, `M` or `//`).",
+        "A file of another kind (a list of utensils, notes) among the subgraphs. It is reported once, not once per line.",
+        "knife\nspoon\ncutting board\n", "O\tknife\t1\nM\tchop\nO\tonion\t0\nS\tchopped\n//\n"),
+    rule!("F201", "state-before-object", Structure, Error,
+        "A state line comes before any object in its unit.",
+        "A state belongs to the object line above it. With none, the state is lost.",
+        "//\nS\twhole\nO\tonion\t1\n", "//\nO\tonion\t1\nS\twhole\n"),
+    rule!("F202", "unit-without-motion", Structure, Error,
+        "A unit has objects but no motion line.",
+        "Without a motion a unit cannot be split into inputs and outputs: it is not a functional unit.",
+        "O\tonion\t1\nO\tonion\t0\n//\n", "O\tonion\t1\nM\tchop\t<0:10,0:20>\nO\tonion\t0\nS\tchopped\n//\n"),
+    rule!("F203", "multiple-motions", Structure, Error,
+        "A unit has two or more motion lines: most often a `//` is missing between two units.",
+        "Readers take the first motion and treat everything after it as outputs, so the second unit's inputs become outputs of the first.",
+        "O\tegg\t1\nM\tcrack\nO\tegg\t0\nS\tcracked\nO\twhisk\t1\nM\twhisk\nO\tegg\t0\nS\tbeaten\n//\n",
+        "O\tegg\t1\nM\tcrack\nO\tegg\t0\nS\tcracked\n//\nO\twhisk\t1\nM\twhisk\nO\tegg\t0\nS\tbeaten\n//\n"),
+    rule!("F204", "unit-without-inputs", Structure, Error,
+        "A unit's motion line comes first: the unit has no input objects.",
+        "A unit with no inputs makes its outputs from nothing; a planner would take it as a free source of anything it outputs.",
+        "M\tpour\nO\tbowl\t0\nS\tcontains\t{milk}\n//\n", "O\tmilk\t1\nO\tbowl\t0\nM\tpour\nO\tbowl\t0\nS\tcontains\t{milk}\n//\n"),
+    rule!("F205", "unit-without-outputs", Structure, Error,
+        "A unit has no objects after its motion.",
+        "A unit that makes nothing cannot be used by a planner and is usually cut off by a misplaced `//`.",
+        "O\tonion\t1\nM\tchop\n//\n", "O\tonion\t1\nM\tchop\nO\tonion\t0\nS\tchopped\n//\n"),
+    rule!("F206", "empty-unit", Structure, Warning,
+        "Two `//` separators with nothing between them.",
+        "An empty unit is harmless to most readers but shows a deleted or forgotten unit. A single `//` at the start of a file (after comments) is the usual header and is not reported.",
+        "//\nO\tegg\t1\nM\tcrack\nO\tegg\t0\n//\n//\n", "//\nO\tegg\t1\nM\tcrack\nO\tegg\t0\n//\n"),
+    rule!("F207", "unterminated-unit", Structure, Warning,
+        "The last unit of the file has no closing `//`.",
+        "Several public readers only emit a unit when they see its `//`, so the last unit is silently dropped.",
+        "O\tonion\t1\nM\tchop\nO\tonion\t0\nS\tchopped\n", "O\tonion\t1\nM\tchop\nO\tonion\t0\nS\tchopped\n//\n"),
+    rule!("F301", "invalid-moves-flag", Values, Error,
+        "An object's moves flag is not `0` or `1`.",
+        "The third field of an object line says whether the object moves in the step: `1` or `0`, nothing else.",
+        "O\tknife\tyes\n", "O\tknife\t1\n"),
+    rule!("F302", "malformed-time", Values, Error,
+        "A motion's time cannot be read.",
+        "Times are `m:ss` or `h:mm:ss` (minutes and seconds below 60), as `<start,end>`, `<a-b,c-d>`, `start⇥end` or `Assumed`.",
+        "M\tpour\t<0:10,0:6o>\n", "M\tpour\t<0:10,0:16>\n"),
+    rule!("F303", "start-after-end", Values, Warning,
+        "A motion interval ends before it starts.",
+        "Usually two digits swapped or a typo in the minutes; the times of the video no longer locate the step.",
+        "M\tstir\t<2:10,1:15>\n", "M\tstir\t<1:10,1:15>\n"),
+    rule!("F304", "mixed-time-notation", Values, Warning,
+        "One motion mixes `m:ss` and `h:mm:ss`, which makes the times ambiguous.",
+        "`0:25` and `0:34:50` in one motion: is the end 34 minutes in, or 34.5 seconds? The annotator meant one of them; write both times the same way.",
+        "M\tblend\t0:25\t0:34:50\n", "M\tblend\t0:25\t0:34\n"),
+    rule!("F305", "assumed-case", Values, Warning,
+        "`Assumed` is not written with a capital A.",
+        "Readers that compare the word exactly (as the public scripts do) do not recognise `assumed`.",
+        "M\tpour\tassumed\tassumed\n", "M\tpour\tAssumed\tAssumed\n"),
+    rule!("F306", "invalid-rate", Values, Error,
+        "A weighted-FOON rate on a motion line is not a number in [0, 1].",
+        "Rates are probabilities of success; anything else breaks the success-rate heuristic.",
+        "M\tpour\t<Assumed>\tRobot\t1.5\n", "M\tpour\t<Assumed>\tRobot\t0.85\n"),
+    rule!("F307", "invalid-category", Values, Error,
+        "An object's category field is not a whole number.",
+        "The optional fourth field of an object line is a numeric object category.",
+        "O\tomelette\t1\tfood\n", "O\tomelette\t1\t23\n"),
+    rule!("F401", "duplicate-state", Objects, Warning,
+        "An object lists the same state twice.",
+        "The state set is the same with one copy; the second is a slip that hides which state was meant.",
+        "O\tonion\t1\nS\tchopped\nS\tchopped\n", "O\tonion\t1\nS\tchopped\n"),
+    rule!("F402", "conflicting-relation", Objects, Error,
+        "An object has the same relation twice with different targets (`in [bowl]` and `in [pot]`).",
+        "An object is in one container at a time; two targets mean one of them is stale.",
+        "O\tegg\t0\nS\tin\t[bowl]\nS\tin\t[pan]\n", "O\tegg\t0\nS\tin\t[pan]\n"),
+    rule!("F403", "contradictory-states", Objects, Error,
+        "An object has states that cannot hold together: `empty` with `contains {..}`, or `on` with `off`.",
+        "Contradictory states make the object unmatchable: no kitchen item and no other unit's output will equal it.",
+        "O\tbowl\t0\nS\tempty\nS\tcontains\t{flour}\n", "O\tbowl\t0\nS\tcontains\t{flour}\n"),
+    rule!("F404", "repeated-ingredient", Objects, Warning,
+        "An ingredient list names the same ingredient twice.",
+        "Ingredient lists are sets; the repeat is dropped by merging and usually hides a different ingredient that was meant.",
+        "S\tcontains\t{egg,milk,egg}\n", "S\tcontains\t{egg,milk}\n"),
+    rule!("F405", "duplicate-object", Objects, Warning,
+        "The same object (label and states) is listed twice among a unit's inputs or outputs.",
+        "Usually a copy-and-paste slip; if two such objects are meant, annotate how they differ.",
+        "O\tegg\t1\nS\twhole\nO\tegg\t1\nS\twhole\nM\tcrack\nO\tegg\t0\nS\tcracked\n//\n",
+        "O\tegg\t1\nS\twhole\nM\tcrack\nO\tegg\t0\nS\tcracked\n//\n"),
+    rule!("F501", "no-op-unit", Units, Warning,
+        "A unit's outputs equal its inputs: the motion changes nothing.",
+        "A no-op unit adds nothing to the network and, in a planner, is a self-loop.",
+        "O\tpot\t0\nS\tempty\nM\tpick-and-place\nO\tpot\t0\nS\tempty\n//\n",
+        "O\tpot\t0\nS\tempty\nM\tpick-and-place\nO\tpot\t0\nS\tempty\nS\ton\t[stove]\n//\n"),
+    rule!("F502", "self-dependent-unit", Units, Warning,
+        "Every output of the unit is also one of its inputs: it needs what it makes.",
+        "A unit can only be chosen to make an object it does not already need; this one makes nothing new. Usually an output's new state was forgotten.",
+        "O\tbowl\t0\nS\tcontains\t{batter}\nO\twhisk\t1\nM\tmix\nO\tbowl\t0\nS\tcontains\t{batter}\n//\n",
+        "O\tbowl\t0\nS\tcontains\t{batter}\nO\twhisk\t1\nM\tmix\nO\tbowl\t0\nS\tcontains\t{batter}\nS\tmixed\n//\n"),
+    rule!("F503", "duplicate-unit", Units, Warning,
+        "The same unit (motion, inputs and outputs, ignoring times and flags) appears twice in one file.",
+        "A repeated unit in one video is usually a copy-and-paste slip; merging keeps only one.",
+        "O\tegg\t1\nM\tcrack\nO\tegg\t0\nS\tcracked\n//\nO\tegg\t1\nM\tcrack\nO\tegg\t0\nS\tcracked\n//\n",
+        "O\tegg\t1\nM\tcrack\nO\tegg\t0\nS\tcracked\n//\n"),
+    rule!("F601", "id-with-two-labels", Ids, Warning,
+        "In the indexed dialect, one object, state or motion id stands for two different labels.",
+        "Indexed files number their vocabulary (`O278⇥mixing bowl`); one number with two labels means a label was edited or an id was copied by mistake. Checked within a file and across the files of one run.",
+        "O278\tmixing bowl\t1\nO278\tbowl\t0\n", "O278\tmixing bowl\t1\nO279\tbowl\t0\n"),
+    rule!("F602", "label-with-two-ids", Ids, Warning,
+        "In the indexed dialect, one label has two different ids.",
+        "The index maps each label to one number; two numbers split one object in two for tools that compare ids.",
+        "O278\tbowl\t1\nO12\tbowl\t0\n", "O278\tbowl\t1\nO278\tbowl\t0\n"),
+    rule!("F603", "tag-digit-not-id", Ids, Warning,
+        "Every tag in the file carries the same digit (`O1`, `S1`, `M1`): the digits are not ids.",
+        "One variant of the course network writes a digit after every tag. The digits are ignored (no id checks run on the file); the warning appears once per file.",
+        "O1\tonion\nS1\twhole\nM1\tchop\n", "O\tonion\nS\twhole\nM\tchop\n"),
+    rule!("F604", "mixed-ids", Ids, Warning,
+        "Some lines of a file carry ids and others of the same kind do not.",
+        "A file is either indexed or not; a mix usually means lines pasted from another file.",
+        "O278\tbowl\t1\nO\tegg\t1\n", "O278\tbowl\t1\nO279\tegg\t1\n"),
+    rule!("F701", "trailing-whitespace", Style, Warning,
+        "Spaces or TABs at the end of a line or around a field.",
+        "Invisible whitespace makes labels differ for readers that do not trim, and an empty trailing field for readers that split at TABs.",
+        "S\toff\t\n", "S\toff\n"),
+    rule!("F702", "spaces-instead-of-tabs", Style, Warning,
+        "Fields are separated by spaces, not TABs.",
+        "The seed paper's own example uses runs of spaces; they are read here, but most readers split at TABs only.",
+        "O    carrot    0\n", "O\tcarrot\t0\n"),
+    rule!("F703", "uppercase-label", Style, Warning,
+        "A label has upper-case letters.",
+        "Labels are compared exactly, so `Egg` and `egg` are two objects. FOON labels are lower-case.",
+        "O\tEgg\t1\n", "O\tegg\t1\n"),
+    rule!("F704", "space-after-comma", Style, Warning,
+        "An ingredient list has spaces around a comma.",
+        "Ingredient names are trimmed when read, but readers that split at commas keep the space and see ` milk` as another ingredient.",
+        "S\tcontains\t{egg, milk}\n", "S\tcontains\t{egg,milk}\n"),
+    rule!("F801", "json-syntax", Json, Error,
+        "A `.json` file is not valid JSON.",
+        "The position given is where the JSON parser stopped.",
+        "[{\"label\": \"egg\",}]\n", "[{\"label\": \"egg\"}]\n"),
+    rule!("F802", "json-unknown-shape", Json, Error,
+        "A `.json` file is valid JSON but of no shape foon reads.",
+        "foon reads: its own subgraph shape (`{\"format\": \"foon-subgraph\", \"units\": [...]}`), the public subgraph list (`[{\"input_nodes\", \"motion_node\", \"output_nodes\"}]`), foon_api's `{\"functional_units\": [...]}`, and kitchen or goal lists (`[{\"label\", \"states\", \"ingredients\", \"container\"}]`).",
+        "{\"recipe\": \"pancakes\"}\n", "[{\"label\": \"egg\", \"states\": [\"whole\"], \"ingredients\": [], \"container\": null}]\n"),
+    rule!("F803", "json-schema", Json, Error,
+        "A `.json` file of a known shape breaks its schema: a missing field, a wrong type, an unknown field.",
+        "The schemas are in `schema/`. The position given is where the value that breaks it ends.",
+        "[{\"label\": \"egg\", \"states\": \"whole\"}]\n", "[{\"label\": \"egg\", \"states\": [\"whole\"], \"ingredients\": [], \"container\": null}]\n"),
+    rule!("F901", "rate-line-without-tab", Motions, Error,
+        "A line of a success-rate file has no TAB between the motion and its rate.",
+        "A rate file is `motion⇥probability`, one motion a line; `#` comments and blank lines are allowed.",
+        "pour 0.85\n", "pour\t0.85\n"),
+    rule!("F902", "invalid-rate-value", Motions, Error,
+        "A rate in a success-rate file is not a number in [0, 1].",
+        "Rates are probabilities: planning multiplies them, so a rate above 1 or below 0 breaks every comparison.",
+        "pour\t85\n", "pour\t0.85\n"),
+    rule!("F903", "empty-motion-name", Motions, Error,
+        "A line of a success-rate file has a rate but no motion name.",
+        "The rate belongs to no motion.",
+        "\t0.85\n", "pour\t0.85\n"),
+    rule!("F904", "duplicate-rate", Motions, Error,
+        "A success-rate file lists one motion twice.",
+        "Which of the two rates counts would depend on the reader; the second line is ignored here.",
+        "pour\t0.85\npour\t0.80\n", "pour\t0.85\n"),
+    rule!("F905", "unknown-motion", Motions, Error,
+        "A motion has no rate in the success-rate file given with `--motions`.",
+        "The success-rate heuristic of `foon plan` cannot rank a unit whose motion has no rate. A composite `pour*` uses the rate of `pour` unless the file lists `pour*`.",
+        "M\tstirr\t<0:10,0:20>\n", "M\tstir\t<0:10,0:20>\n"),
+    rule!("F906", "rate-disagrees", Motions, Warning,
+        "A weighted-FOON rate on a motion line differs from the success-rate file.",
+        "Two sources of truth for one number: planning uses the file's rate.",
+        "M\tpour\t<Assumed>\tRobot\t0.5   (the file says pour\t0.85)\n", "M\tpour\t<Assumed>\tRobot\t0.85\n"),
+];
+
+/// The rule with this code.
+pub fn find(code: &str) -> Option<&'static Rule> {
+    RULES.iter().find(|r| r.code.eq_ignore_ascii_case(code))
+}
+
+/// The registered severity of a code; unknown codes (a bug) are errors.
+pub fn default_severity(code: &str) -> Severity {
+    find(code).map_or(Error, |r| r.severity)
+}
+
+/// The documentation page of one rule, as `foon explain` prints it and docs/rules.md holds it.
+pub fn explain(rule: &Rule) -> String {
+    let fence = |text: &str| format!("```\n{}```\n", text.replace('\t', "⇥"));
+    format!(
+        "## {} `{}` ({})\n\n{}\n\n{}\n\nBad:\n\n{}\nGood:\n\n{}",
+        rule.code,
+        rule.name,
+        rule.severity.as_str(),
+        rule.summary,
+        rule.explanation,
+        fence(rule.bad),
+        fence(rule.good)
+    )
+}
+
+/// docs/rules.md, generated from the registry.
+pub fn catalog() -> String {
+    let mut out = String::from(
+        "# Rule catalog\n\nGenerated from `src/lint/registry.rs` (a test checks that this file is current; \
+         regenerate with `UPDATE_DOCS=1 cargo test --test docs`). `foon explain CODE` prints one entry. \
+         In the examples `⇥` stands for a TAB.\n\n| code | name | severity | summary |\n|---|---|---|---|\n",
+    );
+    for rule in RULES {
+        out.push_str(&format!("| {} | `{}` | {} | {} |\n", rule.code, rule.name, rule.severity.as_str(), rule.summary));
+    }
+    let mut family = None;
+    for rule in RULES {
+        if family != Some(rule.family) {
+            family = Some(rule.family);
+            out.push_str(&format!("\n# {}\n", rule.family.title()));
+        }
+        out.push('\n');
+        out.push_str(&explain(rule));
+    }
+    out
+}

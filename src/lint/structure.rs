@@ -1,0 +1,98 @@
+//! Structure rules: how lines group into functional units.
+
+use super::FileInput;
+use crate::diagnostic::Diagnostic;
+use crate::syntax::ast::UnitSyntax;
+
+pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
+    let lines = &input.syntax.lines;
+    let units = &input.syntax.units;
+    for (index, unit) in units.iter().enumerate() {
+        for &state in &unit.orphan_states {
+            let after_motion = unit.motions.first().is_some_and(|&m| m < state);
+            let label = if after_motion { "no output object above it" } else { "no object line above it in this unit" };
+            out.push(
+                input
+                    .diagnostic("F201", lines[state].span, "state line before any object")
+                    .with_label(label)
+                    .with_note("a state describes the object line above it")
+                    .with_help("move it below the object it describes, or add that object's `O` line above it"),
+            );
+        }
+        if unit.is_empty() {
+            // A leading `//` (the usual header after the comments) is not an empty unit.
+            if index > 0 {
+                if let Some(terminator) = unit.terminator {
+                    let mut d = input
+                        .diagnostic("F206", lines[terminator].span, "empty unit")
+                        .with_label("nothing since the previous `//`")
+                        .with_help("delete one of the two `//` lines");
+                    if let Some(previous) = units[index - 1].terminator {
+                        d = d.with_secondary(input.file, lines[previous].span, "previous `//`");
+                    }
+                    out.push(d);
+                }
+            }
+            continue;
+        }
+        check_motions(input, unit, out);
+        if unit.terminator.is_none() {
+            let last = last_content_line(unit).unwrap_or(unit.first_line);
+            out.push(
+                input
+                    .diagnostic("F207", lines[last].span, "the last unit has no closing `//`")
+                    .with_label("the file ends after this line")
+                    .with_help("add a line `//` at the end of the file"),
+            );
+        }
+    }
+}
+
+fn check_motions(input: &FileInput, unit: &UnitSyntax, out: &mut Vec<Diagnostic>) {
+    let lines = &input.syntax.lines;
+    let Some(&first_motion) = unit.motions.first() else {
+        let first = unit.inputs.first().map_or(unit.first_line, |o| o.line);
+        out.push(
+            input
+                .diagnostic("F202", lines[first].span, "unit without a motion")
+                .with_label("this unit has objects but no `M` line")
+                .with_note("a functional unit is its input objects, one motion line, then its output objects")
+                .with_help("add the motion line between the inputs and the outputs"),
+        );
+        return;
+    };
+    for &extra in &unit.motions[1..] {
+        out.push(
+            input
+                .diagnostic("F203", lines[extra].span, "two motions in one unit")
+                .with_label("second motion")
+                .with_secondary(input.file, lines[first_motion].span, "first motion")
+                .with_note("probably a `//` is missing between two units")
+                .with_help(format!(
+                    "insert a `//` line after the outputs of the motion on line {}",
+                    input.line_number(lines[first_motion].span)
+                )),
+        );
+    }
+    if unit.inputs.is_empty() {
+        out.push(
+            input
+                .diagnostic("F204", lines[first_motion].span, "unit without inputs")
+                .with_label("the motion comes before any object")
+                .with_help("list the objects the motion acts on above the motion line"),
+        );
+    }
+    if unit.outputs.is_empty() {
+        out.push(
+            input
+                .diagnostic("F205", lines[first_motion].span, "unit without outputs")
+                .with_label("no object after this motion")
+                .with_help("list the objects as they are after the motion, below the motion line"),
+        );
+    }
+}
+
+fn last_content_line(unit: &UnitSyntax) -> Option<usize> {
+    let objects = unit.inputs.iter().chain(&unit.outputs).flat_map(|o| std::iter::once(o.line).chain(o.states.iter().copied()));
+    objects.chain(unit.motions.iter().copied()).chain(unit.orphan_states.iter().copied()).max()
+}

@@ -1,0 +1,82 @@
+//! Style rules: whitespace, case, and spacing in ingredient lists.
+
+use super::FileInput;
+use crate::diagnostic::Diagnostic;
+use crate::source::Span;
+use crate::syntax::ast::{Line, LineKind, Separator, StateValue};
+
+pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
+    for line in &input.syntax.lines {
+        check_whitespace(input, line, out);
+        check_case(input, line, out);
+        if let LineKind::State(state) = &line.kind {
+            if let Some(StateValue::Ingredients { span, .. }) = &state.value {
+                let text = input.text(*span);
+                if let Some(at) = text.find(", ").or_else(|| text.find(" ,")) {
+                    out.push(
+                        input
+                            .diagnostic("F704", span.sub(at, at + 2), "space next to a comma in an ingredient list")
+                            .with_label("here")
+                            .with_help(text.split(',').map(str::trim).collect::<Vec<_>>().join(",")),
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
+    let text = input.text(line.span);
+    let trimmed = text.trim_end_matches([' ', '\t']);
+    if trimmed.len() < text.len() {
+        let span = line.span.sub(trimmed.len(), text.len());
+        let what = if trimmed.is_empty() { "whitespace-only line" } else { "trailing whitespace" };
+        out.push(input.diagnostic("F701", span, what).with_label("here").with_help("delete it"));
+        return;
+    }
+    if line.separator == Separator::Spaces || matches!(line.kind, LineKind::Comment { .. } | LineKind::Blank) {
+        return;
+    }
+    for field in &line.fields {
+        if field.span.is_empty() && field.raw.is_empty() && field.raw.start > line.span.start {
+            let at = Span::new(field.raw.start as usize - 1, field.raw.start as usize + 1);
+            out.push(input.diagnostic("F701", at, "two TABs in a row").with_label("empty field").with_help("delete one TAB"));
+            return;
+        }
+        if field.span != field.raw && !field.span.is_empty() {
+            let span = if field.raw.start < field.span.start {
+                Span::new(field.raw.start as usize, field.span.start as usize)
+            } else {
+                Span::new(field.span.end as usize, field.raw.end as usize)
+            };
+            out.push(input.diagnostic("F701", span, "spaces around a field").with_label("here").with_help("delete them"));
+            return;
+        }
+    }
+}
+
+fn check_case(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
+    let labels: Vec<Span> = match &line.kind {
+        LineKind::Object(o) => o.label.into_iter().collect(),
+        LineKind::Motion(m) => m.label.into_iter().collect(),
+        LineKind::State(s) => {
+            let mut spans: Vec<Span> = s.name.into_iter().collect();
+            match &s.value {
+                Some(StateValue::Object { inner, .. }) => spans.push(*inner),
+                Some(StateValue::Ingredients { items, .. }) => spans.extend(items),
+                _ => {}
+            }
+            spans
+        }
+        _ => return,
+    };
+    if let Some(&span) = labels.iter().find(|s| input.text(**s).chars().any(char::is_uppercase)) {
+        let text = input.text(span);
+        out.push(
+            input
+                .diagnostic("F703", span, format!("upper-case letters in `{text}`"))
+                .with_label("labels are compared exactly")
+                .with_help(text.to_lowercase()),
+        );
+    }
+}

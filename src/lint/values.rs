@@ -1,0 +1,91 @@
+//! Value rules: moves flags, times, rates and categories.
+
+use super::FileInput;
+use crate::diagnostic::Diagnostic;
+use crate::syntax::ast::{LineKind, Times};
+
+pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
+    for line in &input.syntax.lines {
+        match &line.kind {
+            LineKind::Object(object) => {
+                if let Some(flag) = object.flag {
+                    let text = input.text(flag);
+                    if text != "0" && text != "1" {
+                        out.push(
+                            input
+                                .diagnostic("F301", flag, format!("moves flag `{text}` is not 0 or 1"))
+                                .with_label("expected `0` or `1`")
+                                .with_note("1: the object is moved in this step; 0: it stays where it is"),
+                        );
+                    }
+                }
+                if let Some(category) = object.category {
+                    if input.text(category).parse::<u32>().is_err() {
+                        out.push(
+                            input
+                                .diagnostic("F307", category, "object category is not a whole number")
+                                .with_label("expected a category number"),
+                        );
+                    }
+                }
+            }
+            LineKind::Motion(motion) => {
+                check_times(input, &motion.times, out);
+                if let Some(rate) = motion.rate {
+                    let text = input.text(rate);
+                    match text.parse::<f64>() {
+                        Ok(value) if (0.0..=1.0).contains(&value) => {}
+                        _ => out.push(
+                            input
+                                .diagnostic("F306", rate, format!("rate `{text}` is not a number in [0, 1]"))
+                                .with_label("a success rate is a probability"),
+                        ),
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+fn check_times(input: &FileInput, times: &Times, out: &mut Vec<Diagnostic>) {
+    match times {
+        Times::Assumed { spans, .. } => {
+            for &span in spans {
+                if input.text(span) != "Assumed" {
+                    out.push(
+                        input
+                            .diagnostic("F305", span, format!("`{}` should be `Assumed`", input.text(span)))
+                            .with_label("write it with a capital A")
+                            .with_help("Assumed"),
+                    );
+                }
+            }
+        }
+        Times::Intervals { intervals, .. } => {
+            let parts = intervals.iter().flat_map(|(s, e)| [s.parts, e.parts]);
+            let (min, max) = parts.fold((u8::MAX, 0), |(lo, hi), p| (lo.min(p), hi.max(p)));
+            if min != max {
+                let (first, last) = (intervals[0].0, intervals[intervals.len() - 1].1);
+                out.push(
+                    input
+                        .diagnostic("F304", first.span.cover(last.span), "mixed time notations in one motion")
+                        .with_label("`m:ss` and `h:mm:ss` together")
+                        .with_note("is `0:34:50` 34 minutes into the video, or 34.5 seconds? write every time of a motion the same way")
+                        .with_help("use `m:ss` below an hour and `h:mm:ss` from one hour on"),
+                );
+            }
+            for (start, end) in intervals {
+                if start.seconds > end.seconds {
+                    out.push(
+                        input
+                            .diagnostic("F303", start.span.cover(end.span), "the motion ends before it starts")
+                            .with_label(format!("{} is after {}", input.text(start.span), input.text(end.span)))
+                            .with_help("check the times against the video; perhaps they are swapped"),
+                    );
+                }
+            }
+        }
+        Times::None | Times::Malformed { .. } => {}
+    }
+}

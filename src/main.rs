@@ -1,0 +1,228 @@
+//! The `foon` command: argument parsing, printing and exit codes. All work is done by the library.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use codespan_reporting::term::termcolor::{ColorChoice, StandardStream};
+use foon::output::{atomic, human, json_report};
+use foon::workspace::{self, InputError};
+use foon::{Diagnostic, FileId, SourceDb};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Exit codes: 0 success, 1 findings or failures the user must fix, 2 usage or IO errors.
+const FINDINGS: u8 = 1;
+const USAGE: u8 = 2;
+
+#[derive(Parser)]
+#[command(name = "foon", version, about = "Lint, format, merge and plan with FOON annotations")]
+struct Cli {
+    /// When to colour output.
+    #[arg(long, value_enum, default_value_t = Color::Auto, global = true)]
+    color: Color,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Color {
+    Auto,
+    Always,
+    Never,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Human,
+    Json,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Deny {
+    Warnings,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum ConvertTo {
+    Txt,
+    Json,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Check FOON files (.txt subgraphs and networks, .json subgraphs, kitchens and goals).
+    Lint {
+        /// Files or folders (folders are searched for .txt and .json files).
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+        /// Fail (exit 1) on warnings too.
+        #[arg(long, value_enum)]
+        deny: Option<Deny>,
+        /// Success-rate file (`motion⇥rate` lines): every motion used must have a rate.
+        #[arg(long, value_name = "FILE")]
+        motions: Option<PathBuf>,
+    },
+    /// Print files in canonical form, check that they are, or rewrite them.
+    Fmt {
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// List the files that would change and exit 1 if any would.
+        #[arg(long, conflicts_with = "write")]
+        check: bool,
+        /// Rewrite the files in place (atomically).
+        #[arg(long)]
+        write: bool,
+    },
+    /// Print the documentation of a diagnostic code, e.g. `foon explain F203`.
+    Explain {
+        /// The code; without it, every rule is listed.
+        code: Option<String>,
+    },
+    /// Convert one subgraph between FOON text and foon's JSON.
+    Convert {
+        path: PathBuf,
+        #[arg(long, value_enum)]
+        to: ConvertTo,
+        /// Write here (atomically) instead of stdout.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let color = match cli.color {
+        Color::Auto if std::io::IsTerminal::is_terminal(&std::io::stderr()) => ColorChoice::Auto,
+        Color::Auto | Color::Never => ColorChoice::Never,
+        Color::Always => ColorChoice::Always,
+    };
+    let result = match cli.command {
+        Command::Lint { paths, format, deny, motions } => lint(&paths, format, deny.is_some(), motions.as_deref(), color),
+        Command::Fmt { paths, check, write } => fmt(&paths, check, write, color),
+        Command::Explain { code } => explain(code.as_deref()),
+        Command::Convert { path, to, output } => convert(&path, to, output.as_deref(), color),
+    };
+    match result {
+        Ok(code) => ExitCode::from(code),
+        Err(error) => {
+            eprintln!("error: {error}");
+            ExitCode::from(USAGE)
+        }
+    }
+}
+
+type CliResult = Result<u8, Box<dyn std::error::Error>>;
+
+fn print_diagnostics(db: &SourceDb, diagnostics: &[Diagnostic], color: ColorChoice) -> std::io::Result<()> {
+    let mut stderr = StandardStream::stderr(color);
+    human::write_diagnostics(&mut stderr, db, diagnostics)
+}
+
+fn lint(paths: &[PathBuf], format: Format, deny_warnings: bool, motions: Option<&Path>, color: ColorChoice) -> CliResult {
+    let mut db = workspace::read_sources(paths)?;
+    if db.is_empty() {
+        return Err(format!("no .txt or .json files in {}", join(paths)).into());
+    }
+    let mut options = foon::lint::LintOptions::default();
+    let mut rate_diagnostics = Vec::new();
+    if let Some(path) = motions {
+        let id = db.add(workspace::read_source(path)?);
+        let (rates, found) = foon::motions::parse_rates(db.get(id), id);
+        options.rates = Some(rates);
+        rate_diagnostics = found;
+    }
+    let mut report = foon::lint::lint_with(&db, &options);
+    report.diagnostics.extend(rate_diagnostics);
+    let summary = report.summary();
+    match format {
+        Format::Json => println!("{}", json_report::to_string(&db, &report.diagnostics, summary)),
+        Format::Human => {
+            let mut stdout = StandardStream::stdout(color);
+            human::write_diagnostics(&mut stdout, &db, &report.diagnostics)?;
+            writeln!(stdout, "{}", human::summary_line(&summary))?;
+        }
+    }
+    Ok(if report.fails(deny_warnings) { FINDINGS } else { 0 })
+}
+
+fn fmt(paths: &[PathBuf], check: bool, write: bool, color: ColorChoice) -> CliResult {
+    let files: Vec<PathBuf> =
+        workspace::collect_files(paths)?.into_iter().filter(|p| !foon::lint::is_json(&p.to_string_lossy())).collect();
+    if !check && !write && files.len() != 1 {
+        return Err("fmt prints one file to stdout; give one file, or --check or --write".into());
+    }
+    let mut db = SourceDb::new();
+    let mut failed = false;
+    let mut changed = Vec::new();
+    for path in &files {
+        let id = db.add(workspace::read_source(path)?);
+        let source = db.get(id);
+        match foon::format_source(source, id) {
+            Err(errors) => {
+                print_diagnostics(&db, &errors, color)?;
+                failed = true;
+            }
+            Ok(text) if check || write => {
+                if text != source.text {
+                    changed.push(path.clone());
+                    if write {
+                        atomic::write_atomically(path, text.as_bytes())
+                            .map_err(|error| InputError { path: path.clone(), error })?;
+                    }
+                }
+            }
+            Ok(text) => print!("{text}"),
+        }
+    }
+    if check {
+        for path in &changed {
+            println!("{}", path.display());
+        }
+        if !changed.is_empty() {
+            eprintln!("{} of {} files would be reformatted", changed.len(), files.len());
+        }
+    } else if write {
+        eprintln!("{} of {} files reformatted", changed.len(), files.len());
+    }
+    Ok(if failed || (check && !changed.is_empty()) { FINDINGS } else { 0 })
+}
+
+fn explain(code: Option<&str>) -> CliResult {
+    use foon::lint::registry;
+    let Some(code) = code else {
+        for rule in registry::RULES {
+            println!("{}  {:<24} {:<8} {}", rule.code, rule.name, rule.severity.as_str(), rule.summary);
+        }
+        return Ok(0);
+    };
+    match registry::find(code) {
+        Some(rule) => {
+            print!("{}", registry::explain(rule));
+            Ok(0)
+        }
+        None => Err(format!("no diagnostic code `{code}`; `foon explain` lists them").into()),
+    }
+}
+
+fn convert(path: &Path, to: ConvertTo, output: Option<&Path>, color: ColorChoice) -> CliResult {
+    let mut db = SourceDb::new();
+    let id: FileId = db.add(workspace::read_source(path)?);
+    let converted = match foon::convert::convert(db.get(id), id, to == ConvertTo::Json) {
+        Ok(text) => text,
+        Err(diagnostics) => {
+            print_diagnostics(&db, &diagnostics, color)?;
+            return Ok(FINDINGS);
+        }
+    };
+    match output {
+        Some(out) => atomic::write_atomically(out, converted.as_bytes())
+            .map_err(|error| InputError { path: out.to_path_buf(), error })?,
+        None => print!("{converted}"),
+    }
+    Ok(0)
+}
+
+fn join(paths: &[PathBuf]) -> String {
+    paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
+}

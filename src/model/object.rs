@@ -1,0 +1,123 @@
+//! Objects and states, hash-consed: two objects with the same label and the same set of states
+//! get the same [`ObjectId`], whatever order their states were written in.
+
+use super::interner::{Interner, Symbol};
+use rustc_hash::FxHashMap;
+
+/// What a state relates its object to.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Relation {
+    /// A plain state such as `chopped`.
+    None,
+    /// `in [bowl]`, `on [cutting board]`.
+    Object(Symbol),
+    /// `contains {egg,milk}`: sorted, without repeats.
+    Ingredients(Box<[Symbol]>),
+}
+
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct State {
+    pub name: Symbol,
+    pub relation: Relation,
+}
+
+impl State {
+    pub fn plain(name: Symbol) -> State {
+        State { name, relation: Relation::None }
+    }
+
+    /// Ingredients are sorted and deduplicated, so `{b,a,a}` equals `{a,b}`.
+    pub fn ingredients(name: Symbol, mut items: Vec<Symbol>) -> State {
+        items.sort_unstable();
+        items.dedup();
+        State { name, relation: Relation::Ingredients(items.into_boxed_slice()) }
+    }
+}
+
+/// An object's identity: its label and its set of states.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Object {
+    pub label: Symbol,
+    /// Sorted and without repeats: the state set.
+    pub states: Box<[State]>,
+}
+
+impl Object {
+    pub fn new(label: Symbol, mut states: Vec<State>) -> Object {
+        states.sort_unstable();
+        states.dedup();
+        Object { label, states: states.into_boxed_slice() }
+    }
+
+    /// Whether every state of `other` is one of this object's states (same label assumed).
+    pub fn has_states_of(&self, other: &Object) -> bool {
+        other.states.iter().all(|s| self.states.binary_search(s).is_ok())
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ObjectId(pub u32);
+
+/// The hash-consing table of objects.
+#[derive(Debug, Default, Clone)]
+pub struct ObjectTable {
+    map: FxHashMap<Object, ObjectId>,
+    objects: Vec<Object>,
+}
+
+impl ObjectTable {
+    pub fn intern(&mut self, object: Object) -> ObjectId {
+        if let Some(&id) = self.map.get(&object) {
+            return id;
+        }
+        let id = ObjectId(self.objects.len() as u32);
+        self.objects.push(object.clone());
+        self.map.insert(object, id);
+        id
+    }
+
+    pub fn find(&self, object: &Object) -> Option<ObjectId> {
+        self.map.get(object).copied()
+    }
+
+    pub fn get(&self, id: ObjectId) -> &Object {
+        &self.objects[id.0 as usize]
+    }
+
+    pub fn len(&self) -> usize {
+        self.objects.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.objects.is_empty()
+    }
+
+    pub fn iter(&self) -> impl Iterator<Item = (ObjectId, &Object)> {
+        self.objects.iter().enumerate().map(|(i, o)| (ObjectId(i as u32), o))
+    }
+}
+
+/// Human-readable text of a state: `chopped`, `in [bowl]`, `contains {egg,milk}`.
+pub fn describe_state(state: &State, symbols: &Interner) -> String {
+    let name = symbols.resolve(state.name);
+    match &state.relation {
+        Relation::None => name.to_string(),
+        Relation::Object(o) => format!("{name} [{}]", symbols.resolve(*o)),
+        Relation::Ingredients(items) => {
+            let mut names: Vec<&str> = items.iter().map(|s| symbols.resolve(*s)).collect();
+            names.sort_unstable();
+            format!("{name} {{{}}}", names.join(","))
+        }
+    }
+}
+
+/// `egg (cracked, in [bowl])`, states in alphabetical order.
+pub fn describe_object(object: &Object, symbols: &Interner) -> String {
+    let label = symbols.resolve(object.label);
+    if object.states.is_empty() {
+        return label.to_string();
+    }
+    let mut states: Vec<String> = object.states.iter().map(|s| describe_state(s, symbols)).collect();
+    states.sort_unstable();
+    format!("{label} ({})", states.join(", "))
+}

@@ -1,0 +1,124 @@
+//! The success-rate file (`motion⇥probability`, one a line) and the checks of motions against
+//! it.
+
+use crate::diagnostic::Diagnostic;
+use crate::source::{FileId, Source, Span};
+use rustc_hash::FxHashMap;
+
+/// One `motion⇥rate` line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RateEntry {
+    pub motion: String,
+    pub rate: f64,
+    /// The motion name's span, and the whole line's.
+    pub name_span: Span,
+    pub line_span: Span,
+}
+
+/// A parsed rate file.
+#[derive(Debug, Clone, Default)]
+pub struct RateTable {
+    pub file: FileId,
+    pub entries: Vec<RateEntry>,
+    index: FxHashMap<String, usize>,
+}
+
+impl RateTable {
+    /// The rate of a motion; a composite `pour*` falls back to `pour` unless listed itself.
+    pub fn rate(&self, motion: &str) -> Option<f64> {
+        self.entry(motion).map(|e| e.rate)
+    }
+
+    pub fn entry(&self, motion: &str) -> Option<&RateEntry> {
+        let found = self.index.get(motion).or_else(|| self.index.get(motion.strip_suffix('*')?.trim_end()));
+        found.map(|&i| &self.entries[i])
+    }
+
+    /// The listed motion closest to `motion` (for "did you mean"), if it is close.
+    pub fn suggest(&self, motion: &str) -> Option<&str> {
+        let (best, distance) = self
+            .entries
+            .iter()
+            .map(|e| (e.motion.as_str(), strsim::levenshtein(&e.motion, motion)))
+            .min_by_key(|&(name, d)| (d, name))?;
+        (distance <= (motion.chars().count() / 3).max(1)).then_some(best)
+    }
+}
+
+/// Whether a text looks like a rate file: every line that is not blank or a comment is a label
+/// and a number.
+pub fn looks_like_rate_file(text: &str) -> bool {
+    let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')).peekable();
+    lines.peek().is_some()
+        && lines.all(|line| {
+            line.rsplit_once(['\t', ' ']).is_some_and(|(name, rate)| !name.trim().is_empty() && rate.parse::<f64>().is_ok())
+                && !line.starts_with("//")
+        })
+}
+
+/// Parses a rate file. Problems are diagnostics with exact positions; good lines are kept.
+pub fn parse_rates(source: &Source, file: FileId) -> (RateTable, Vec<Diagnostic>) {
+    let mut table = RateTable { file, ..RateTable::default() };
+    let mut diagnostics = Vec::new();
+    let mut offset = 0;
+    let text = source.text.strip_prefix('\u{feff}').unwrap_or(&source.text);
+    let base = source.text.len() - text.len();
+    for raw in text.split_inclusive('\n') {
+        let start = base + offset;
+        offset += raw.len();
+        let line = raw.trim_end_matches(['\n', '\r']);
+        let line_span = Span::new(start, start + line.len());
+        if line.trim().is_empty() || line.trim_start().starts_with('#') {
+            continue;
+        }
+        let Some((name, rate)) = line.rsplit_once('\t') else {
+            let d = Diagnostic::new("F901", file, line_span, "rate line without a TAB")
+                .with_label("expected `motion⇥rate`");
+            diagnostics.push(match line.rsplit_once(' ') {
+                Some((name, rate)) if rate.parse::<f64>().is_ok() => d.with_help(format!("{}⇥{rate}", name.trim_end())),
+                _ => d,
+            });
+            continue;
+        };
+        let name_trimmed = name.trim();
+        let name_start = start + (name.len() - name.trim_start().len());
+        let name_span = Span::new(name_start, name_start + name_trimmed.len());
+        let rate_text = rate.trim();
+        let rate_start = start + name.len() + 1 + (rate.len() - rate.trim_start().len());
+        let rate_span = Span::new(rate_start, rate_start + rate_text.len());
+        if name_trimmed.is_empty() {
+            diagnostics.push(Diagnostic::new("F903", file, line_span, "empty motion name").with_label("no motion before the TAB"));
+            continue;
+        }
+        let rate = match rate_text.parse::<f64>() {
+            Ok(r) if (0.0..=1.0).contains(&r) => r,
+            Ok(_) => {
+                diagnostics.push(
+                    Diagnostic::new("F902", file, rate_span, format!("rate `{rate_text}` is not in [0, 1]"))
+                        .with_label("a success rate is a probability"),
+                );
+                continue;
+            }
+            Err(_) => {
+                diagnostics.push(
+                    Diagnostic::new("F902", file, rate_span, format!("rate `{rate_text}` is not a number"))
+                        .with_label("expected a number such as 0.85"),
+                );
+                continue;
+            }
+        };
+        if let Some(&first) = table.index.get(name_trimmed) {
+            let first = &table.entries[first];
+            diagnostics.push(
+                Diagnostic::new("F904", file, name_span, format!("motion `{name_trimmed}` listed twice"))
+                    .with_label("listed again")
+                    .with_secondary(file, first.line_span, "first listed here")
+                    .with_help("keep one line per motion"),
+            );
+            continue;
+        }
+        table.index.insert(name_trimmed.to_string(), table.entries.len());
+        table.entries.push(RateEntry { motion: name_trimmed.to_string(), rate, name_span, line_span });
+    }
+    (table, diagnostics)
+}

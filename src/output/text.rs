@@ -1,0 +1,109 @@
+//! Model units as FOON text, in the label dialect: `O⇥label⇥flag`, `S⇥state`, `M⇥label⇥<s,e>`.
+//! States are written in alphabetical order (the model keeps them as a set).
+
+use crate::model::{FunctionalUnit, MotionTimes, Network, Relation, UnitObject};
+use crate::syntax::printer::clock;
+use std::fmt::Write;
+
+/// Appends one unit, preceded by its comment lines (e.g. `# from: file:line`), closed by `//`.
+pub fn write_unit(out: &mut String, unit: &FunctionalUnit, network: &Network, comments: &[String]) {
+    for comment in comments {
+        let _ = writeln!(out, "# {comment}");
+    }
+    for object in &unit.inputs {
+        write_object(out, object, network);
+    }
+    let m = &unit.motion;
+    out.push_str("M\t");
+    out.push_str(network.symbols.resolve(m.label));
+    if m.composite {
+        out.push('*');
+    }
+    match &m.times {
+        MotionTimes::None => {}
+        MotionTimes::Assumed => out.push_str("\t<Assumed>"),
+        MotionTimes::Intervals(list) => {
+            out.push_str("\t<");
+            if let [(s, e)] = list.as_slice() {
+                let _ = write!(out, "{},{}", clock(*s), clock(*e));
+            } else {
+                for (i, (s, e)) in list.iter().enumerate() {
+                    let _ = write!(out, "{}{}-{}", if i == 0 { "" } else { "," }, clock(*s), clock(*e));
+                }
+            }
+            out.push('>');
+        }
+    }
+    if let Some(p) = m.performer {
+        out.push_str(match p {
+            crate::model::Performer::Robot => "\tRobot",
+            crate::model::Performer::Human => "\tHuman",
+        });
+        if let Some(rate) = m.rate {
+            let _ = write!(out, "\t{rate}");
+        }
+    }
+    out.push('\n');
+    for object in &unit.outputs {
+        write_object(out, object, network);
+    }
+    out.push_str("//\n");
+}
+
+fn write_object(out: &mut String, object: &UnitObject, network: &Network) {
+    let symbols = &network.symbols;
+    let model = network.object(object.object);
+    out.push_str("O\t");
+    out.push_str(symbols.resolve(model.label));
+    if let Some(moves) = object.moves {
+        out.push_str(if moves { "\t1" } else { "\t0" });
+    }
+    if let Some(category) = object.category {
+        if object.moves.is_some() {
+            let _ = write!(out, "\t{category}");
+        }
+    }
+    if object.goal {
+        out.push_str("\t!");
+    }
+    out.push('\n');
+    let mut states: Vec<String> = model
+        .states
+        .iter()
+        .map(|s| {
+            let name = symbols.resolve(s.name);
+            match &s.relation {
+                Relation::None => name.to_string(),
+                Relation::Object(o) => format!("{name}\t[{}]", symbols.resolve(*o)),
+                Relation::Ingredients(items) => {
+                    let mut names: Vec<&str> = items.iter().map(|i| symbols.resolve(*i)).collect();
+                    names.sort_unstable();
+                    format!("{name}\t{{{}}}", names.join(","))
+                }
+            }
+        })
+        .collect();
+    states.sort_unstable();
+    for state in states {
+        out.push_str("S\t");
+        out.push_str(&state);
+        out.push('\n');
+    }
+}
+
+/// A whole network or subgraph: header comments, a leading `//`, then the units.
+pub fn write_units<'a>(
+    header: &[String],
+    units: impl IntoIterator<Item = (&'a FunctionalUnit, Vec<String>)>,
+    network: &Network,
+) -> String {
+    let mut out = String::new();
+    for line in header {
+        let _ = writeln!(out, "# {line}");
+    }
+    out.push_str("//\n");
+    for (unit, comments) in units {
+        write_unit(&mut out, unit, network, &comments);
+    }
+    out
+}

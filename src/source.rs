@@ -1,0 +1,199 @@
+//! Source files and positions: the one module every stage shares for turning byte offsets into
+//! lines and columns.
+
+use std::ops::Range;
+
+/// A byte range in one source text. Half-open, like `Range<usize>`, but `Copy` and small.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, PartialOrd, Ord)]
+pub struct Span {
+    pub start: u32,
+    pub end: u32,
+}
+
+impl Span {
+    pub fn new(start: usize, end: usize) -> Span {
+        Span { start: start as u32, end: end as u32 }
+    }
+
+    pub fn range(self) -> Range<usize> {
+        self.start as usize..self.end as usize
+    }
+
+    pub fn len(self) -> usize {
+        (self.end - self.start) as usize
+    }
+
+    pub fn is_empty(self) -> bool {
+        self.start == self.end
+    }
+
+    /// The smallest span that covers both.
+    pub fn cover(self, other: Span) -> Span {
+        Span { start: self.start.min(other.start), end: self.end.max(other.end) }
+    }
+
+    /// A sub-span given relative offsets into this one.
+    pub fn sub(self, start: usize, end: usize) -> Span {
+        Span::new(self.start as usize + start, self.start as usize + end)
+    }
+}
+
+/// Index of a source in a [`SourceDb`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
+pub struct FileId(pub u32);
+
+/// One input text with its name and line index.
+///
+/// Text that was not valid UTF-8 is stored lossily converted (each bad sequence becomes U+FFFD)
+/// and the positions of the bad sequences are kept, so the linter can report them.
+#[derive(Debug, Clone)]
+pub struct Source {
+    pub name: String,
+    pub text: String,
+    line_starts: Vec<usize>,
+    /// Byte offsets (in `text`) where invalid UTF-8 was replaced.
+    pub invalid_utf8: Vec<Span>,
+}
+
+impl Source {
+    pub fn new(name: impl Into<String>, text: impl Into<String>) -> Source {
+        let text = text.into();
+        let line_starts = line_starts(&text);
+        Source { name: name.into(), text, line_starts, invalid_utf8: Vec::new() }
+    }
+
+    /// Builds a source from raw bytes, replacing invalid UTF-8 and remembering where.
+    pub fn from_bytes(name: impl Into<String>, bytes: &[u8]) -> Source {
+        match std::str::from_utf8(bytes) {
+            Ok(text) => Source::new(name, text),
+            Err(_) => {
+                let mut text = String::with_capacity(bytes.len() + 16);
+                let mut invalid = Vec::new();
+                for chunk in bytes.utf8_chunks() {
+                    text.push_str(chunk.valid());
+                    if !chunk.invalid().is_empty() {
+                        let start = text.len();
+                        text.push(char::REPLACEMENT_CHARACTER);
+                        invalid.push(Span::new(start, text.len()));
+                    }
+                }
+                let mut source = Source::new(name, text);
+                source.invalid_utf8 = invalid;
+                source
+            }
+        }
+    }
+
+    pub fn line_starts(&self) -> &[usize] {
+        &self.line_starts
+    }
+
+    /// 0-based line index of a byte offset.
+    pub fn line_index(&self, offset: usize) -> usize {
+        match self.line_starts.binary_search(&offset) {
+            Ok(line) => line,
+            Err(next) => next - 1,
+        }
+    }
+
+    /// 1-based line and 1-based column (in characters) of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let line = self.line_index(offset);
+        let start = self.line_starts[line];
+        let column = self.text.get(start..offset).map_or(offset - start, |s| s.chars().count());
+        (line + 1, column + 1)
+    }
+
+    /// Byte offset of a 1-based line and column (in characters); clamps to the text.
+    pub fn offset_of(&self, line: usize, column: usize) -> usize {
+        let Some(&start) = self.line_starts.get(line.saturating_sub(1)) else {
+            return self.text.len();
+        };
+        let rest = &self.text[start..];
+        let end_of_line = rest.find('\n').unwrap_or(rest.len());
+        rest[..end_of_line]
+            .char_indices()
+            .nth(column.saturating_sub(1))
+            .map_or(start + end_of_line, |(i, _)| start + i)
+    }
+
+    pub fn slice(&self, span: Span) -> &str {
+        self.text.get(span.range()).unwrap_or("")
+    }
+}
+
+fn line_starts(text: &str) -> Vec<usize> {
+    std::iter::once(0)
+        .chain(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| i + 1))
+        .collect()
+}
+
+/// All sources of one run, addressed by [`FileId`]; diagnostics point into it.
+#[derive(Debug, Default, Clone)]
+pub struct SourceDb {
+    sources: Vec<Source>,
+}
+
+impl SourceDb {
+    pub fn new() -> SourceDb {
+        SourceDb::default()
+    }
+
+    pub fn add(&mut self, source: Source) -> FileId {
+        self.sources.push(source);
+        FileId(self.sources.len() as u32 - 1)
+    }
+
+    pub fn get(&self, id: FileId) -> &Source {
+        &self.sources[id.0 as usize]
+    }
+
+    pub fn len(&self) -> usize {
+        self.sources.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.sources.is_empty()
+    }
+
+    pub fn iter(&self) -> impl Iterator<Item = (FileId, &Source)> {
+        self.sources.iter().enumerate().map(|(i, s)| (FileId(i as u32), s))
+    }
+}
+
+impl<'a> codespan_reporting::files::Files<'a> for SourceDb {
+    type FileId = FileId;
+    type Name = &'a str;
+    type Source = &'a str;
+
+    fn name(&'a self, id: FileId) -> Result<&'a str, codespan_reporting::files::Error> {
+        self.sources
+            .get(id.0 as usize)
+            .map(|s| s.name.as_str())
+            .ok_or(codespan_reporting::files::Error::FileMissing)
+    }
+
+    fn source(&'a self, id: FileId) -> Result<&'a str, codespan_reporting::files::Error> {
+        self.sources
+            .get(id.0 as usize)
+            .map(|s| s.text.as_str())
+            .ok_or(codespan_reporting::files::Error::FileMissing)
+    }
+
+    fn line_index(&'a self, id: FileId, byte_index: usize) -> Result<usize, codespan_reporting::files::Error> {
+        let source = self.sources.get(id.0 as usize).ok_or(codespan_reporting::files::Error::FileMissing)?;
+        Ok(source.line_index(byte_index))
+    }
+
+    fn line_range(&'a self, id: FileId, line_index: usize) -> Result<Range<usize>, codespan_reporting::files::Error> {
+        let source = self.sources.get(id.0 as usize).ok_or(codespan_reporting::files::Error::FileMissing)?;
+        let starts = &source.line_starts;
+        let start = *starts.get(line_index).ok_or(codespan_reporting::files::Error::LineTooLarge {
+            given: line_index,
+            max: starts.len() - 1,
+        })?;
+        let end = starts.get(line_index + 1).copied().unwrap_or(source.text.len());
+        Ok(start..end)
+    }
+}

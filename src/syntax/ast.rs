@@ -1,0 +1,169 @@
+//! The syntax tree: every line of the file with the span of every field, and the grouping of
+//! lines into functional units. Nothing is thrown away, so the file can be printed back byte for
+//! byte and every diagnostic can underline exact columns.
+
+use crate::source::Span;
+
+#[derive(Debug, Clone, Default)]
+pub struct SyntaxFile {
+    /// The file began with a UTF-8 byte order mark (its 3 bytes come before the first line).
+    pub bom: bool,
+    pub lines: Vec<Line>,
+    pub units: Vec<UnitSyntax>,
+}
+
+/// How the fields of a line are separated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Separator {
+    /// Tabs (or a single field, no separator at all).
+    #[default]
+    Tabs,
+    /// Runs of two or more spaces and no tab, as in the seed paper's example.
+    Spaces,
+}
+
+#[derive(Debug, Clone)]
+pub struct Line {
+    /// The line's content, without its line ending.
+    pub span: Span,
+    /// The line ending (`\n` or `\r\n`), empty on a last line without one.
+    pub newline: Span,
+    pub separator: Separator,
+    /// Fields, trimmed of surrounding spaces. The first is the tag.
+    pub fields: Vec<Field>,
+    pub kind: LineKind,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Field {
+    /// The text without surrounding spaces (empty span at the field's start if blank).
+    pub span: Span,
+    /// Everything between the separators, spaces included.
+    pub raw: Span,
+}
+
+#[derive(Debug, Clone)]
+pub enum LineKind {
+    Blank,
+    /// `# ...`; `key` is set for `# Key: value` lines such as `# Source:`.
+    Comment { key: Option<Span>, value: Span },
+    /// `//`
+    Separator,
+    Object(ObjectLine),
+    State(StateLine),
+    Motion(MotionLine),
+    /// A line whose tag is not one of `O`, `S`, `M`, `//`, `#`.
+    Unknown,
+}
+
+/// The tag of an `O`, `S` or `M` line, with its optional number (`O278`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Tag {
+    pub span: Span,
+    pub number: Option<(u32, Span)>,
+}
+
+#[derive(Debug, Clone)]
+pub struct ObjectLine {
+    pub tag: Tag,
+    pub label: Option<Span>,
+    /// The moves flag as written (`0`, `1`, or something the linter rejects).
+    pub flag: Option<Span>,
+    pub category: Option<Span>,
+    /// The `!` that marks a goal object.
+    pub goal: Option<Span>,
+    /// Fields beyond the ones the format knows.
+    pub extra: Vec<Span>,
+}
+
+#[derive(Debug, Clone)]
+pub struct StateLine {
+    pub tag: Tag,
+    pub name: Option<Span>,
+    pub value: Option<StateValue>,
+    pub extra: Vec<Span>,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum StateValue {
+    /// `[label]`; `inner` is the label.
+    Object { span: Span, inner: Span },
+    /// `{a,b}`; items are trimmed, empty items (stray commas) are dropped.
+    Ingredients { span: Span, items: Vec<Span> },
+    /// Anything the parser could not read; a diagnostic says why.
+    Malformed { span: Span },
+}
+
+#[derive(Debug, Clone)]
+pub struct MotionLine {
+    pub tag: Tag,
+    pub label: Option<Span>,
+    /// The trailing `*` of a composite motion (`pour*`).
+    pub composite: Option<Span>,
+    pub times: Times,
+    /// Weighted FOON's `Robot` or `Human`.
+    pub performer: Option<Span>,
+    /// Weighted FOON's success rate field.
+    pub rate: Option<Span>,
+    pub extra: Vec<Span>,
+}
+
+/// A point in the video.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Time {
+    pub span: Span,
+    pub seconds: u32,
+    /// Number of `:`-separated parts: 2 for `m:ss`, 3 for `h:mm:ss`.
+    pub parts: u8,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TimeStyle {
+    /// `<start,end>` or `<a-b,c-d>`
+    Angle,
+    /// `start⇥end` (the indexed dialect)
+    Fields,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Times {
+    /// No time fields (merged networks).
+    None,
+    /// `<Assumed>` or `Assumed⇥Assumed`; `spans` are the words as written (case is checked).
+    Assumed { style: TimeStyle, spans: Vec<Span> },
+    Intervals { style: TimeStyle, intervals: Vec<(Time, Time)>, span: Span },
+    /// Unreadable times; the parser reported why.
+    Malformed { span: Span },
+}
+
+/// An object line and the state lines that follow it.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct ObjectSyntax {
+    /// Index of the `O` line in [`SyntaxFile::lines`].
+    pub line: usize,
+    pub states: Vec<usize>,
+}
+
+/// The lines between two `//` separators.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct UnitSyntax {
+    /// First and one-past-last line index of the unit's content (comments inside included).
+    pub first_line: usize,
+    pub end_line: usize,
+    pub inputs: Vec<ObjectSyntax>,
+    /// Line indices of every `M` line; a well-formed unit has exactly one.
+    pub motions: Vec<usize>,
+    pub outputs: Vec<ObjectSyntax>,
+    /// State lines with no object before them in the unit.
+    pub orphan_states: Vec<usize>,
+    /// Line index of the closing `//`, if any.
+    pub terminator: Option<usize>,
+    /// Comment lines inside the unit (e.g. `# from:` provenance).
+    pub comments: Vec<usize>,
+}
+
+impl UnitSyntax {
+    pub fn is_empty(&self) -> bool {
+        self.inputs.is_empty() && self.motions.is_empty() && self.outputs.is_empty() && self.orphan_states.is_empty()
+    }
+}

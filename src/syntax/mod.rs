@@ -1,0 +1,10 @@
+//! Syntax: bytes to tokens to a lossless tree with spans, and back to text.
+
+pub mod ast;
+pub mod lexer;
+pub mod parser;
+pub mod printer;
+
+pub use ast::SyntaxFile;
+pub use parser::{Parsed, parse};
+pub use printer::{format_canonical, print_lossless};

@@ -1,0 +1,130 @@
+//! Printing a syntax tree back: byte for byte ([`print_lossless`]) or in the canonical form
+//! that `foon fmt` writes ([`format_canonical`]).
+//!
+//! The canonical form: LF line ends, no byte order mark, no blank lines, one TAB between fields,
+//! no trailing space, ingredients sorted and without repeats, and times as `<m:ss,m:ss>` (or
+//! `h:mm:ss` from one hour on), `<a-b,c-d>` for several intervals, `<Assumed>`. Comments, ids,
+//! moves flags, categories, goal markers, composite markers, performers and rates are kept.
+
+use super::ast::*;
+use crate::source::Source;
+use std::fmt::Write;
+
+/// The file exactly as it was read (the lossless round trip).
+pub fn print_lossless(file: &SyntaxFile, source: &Source) -> String {
+    let mut out = String::with_capacity(source.text.len());
+    if file.bom {
+        out.push('\u{feff}');
+    }
+    for line in &file.lines {
+        out.push_str(source.slice(line.span));
+        out.push_str(source.slice(line.newline));
+    }
+    out
+}
+
+/// The canonical text of a file.
+pub fn format_canonical(file: &SyntaxFile, source: &Source) -> String {
+    let mut out = String::with_capacity(source.text.len());
+    for line in &file.lines {
+        let start = out.len();
+        format_line(&mut out, line, source);
+        if out.len() > start {
+            out.push('\n');
+        }
+    }
+    out
+}
+
+fn format_line(out: &mut String, line: &Line, source: &Source) {
+    let text = |span| source.slice(span);
+    match &line.kind {
+        LineKind::Blank => {}
+        LineKind::Comment { .. } => out.push_str(text(line.fields[0].span)),
+        LineKind::Separator => out.push_str("//"),
+        LineKind::Unknown => {
+            // Unknown lines are errors, so `fmt` refuses the file; print them as written anyway.
+            let fields: Vec<&str> = line.fields.iter().map(|f| text(f.span)).collect();
+            out.push_str(&fields.join("\t"));
+        }
+        LineKind::Object(object) => {
+            tag(out, 'O', &object.tag, source);
+            field(out, object.label.map(text));
+            field(out, object.flag.map(text));
+            field(out, object.category.map(text));
+            field(out, object.goal.map(text));
+            for &extra in &object.extra {
+                field(out, Some(text(extra)));
+            }
+        }
+        LineKind::State(state) => {
+            tag(out, 'S', &state.tag, source);
+            field(out, state.name.map(text));
+            match &state.value {
+                None => {}
+                Some(StateValue::Object { inner, .. }) => {
+                    let _ = write!(out, "\t[{}]", text(*inner));
+                }
+                Some(StateValue::Ingredients { items, .. }) => {
+                    let mut names: Vec<&str> = items.iter().map(|s| text(*s)).collect();
+                    names.sort_unstable();
+                    names.dedup();
+                    let _ = write!(out, "\t{{{}}}", names.join(","));
+                }
+                Some(StateValue::Malformed { span }) => field(out, Some(text(*span))),
+            }
+            for &extra in &state.extra {
+                field(out, Some(text(extra)));
+            }
+        }
+        LineKind::Motion(motion) => {
+            tag(out, 'M', &motion.tag, source);
+            field(out, motion.label.map(text));
+            if motion.composite.is_some() {
+                out.push('*');
+            }
+            match &motion.times {
+                Times::None => {}
+                Times::Assumed { .. } => out.push_str("\t<Assumed>"),
+                Times::Intervals { intervals, .. } => {
+                    out.push_str("\t<");
+                    if let [(start, end)] = intervals.as_slice() {
+                        let _ = write!(out, "{},{}", clock(start.seconds), clock(end.seconds));
+                    } else {
+                        for (i, (start, end)) in intervals.iter().enumerate() {
+                            let comma = if i == 0 { "" } else { "," };
+                            let _ = write!(out, "{comma}{}-{}", clock(start.seconds), clock(end.seconds));
+                        }
+                    }
+                    out.push('>');
+                }
+                Times::Malformed { span } => field(out, Some(text(*span))),
+            }
+            field(out, motion.performer.map(text));
+            field(out, motion.rate.map(text));
+            for &extra in &motion.extra {
+                field(out, Some(text(extra)));
+            }
+        }
+    }
+}
+
+fn tag(out: &mut String, letter: char, tag: &Tag, source: &Source) {
+    out.push(letter);
+    if let Some((_, digits)) = tag.number {
+        out.push_str(source.slice(digits));
+    }
+}
+
+fn field(out: &mut String, value: Option<&str>) {
+    if let Some(value) = value {
+        out.push('\t');
+        out.push_str(value);
+    }
+}
+
+/// `m:ss` below an hour, `h:mm:ss` from one hour on.
+pub fn clock(seconds: u32) -> String {
+    let (h, m, s) = (seconds / 3600, seconds / 60 % 60, seconds % 60);
+    if h > 0 { format!("{h}:{m:02}:{s:02}") } else { format!("{m}:{s:02}") }
+}

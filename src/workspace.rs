@@ -1,0 +1,71 @@
+//! Finding and reading input files: the only place lint, fmt and merge touch the disk for input.
+
+use crate::source::{Source, SourceDb};
+use std::path::{Path, PathBuf};
+use walkdir::WalkDir;
+
+/// A failure to find or read input (exit code 2).
+#[derive(Debug)]
+pub struct InputError {
+    pub path: PathBuf,
+    pub error: std::io::Error,
+}
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.path.display(), self.error)
+    }
+}
+
+impl std::error::Error for InputError {}
+
+/// Extensions read when walking folders. Files named on the command line are read whatever
+/// their extension.
+pub const EXTENSIONS: &[&str] = &["txt", "json"];
+
+fn has_known_extension(path: &Path) -> bool {
+    path.extension().and_then(|e| e.to_str()).is_some_and(|e| EXTENSIONS.iter().any(|k| k.eq_ignore_ascii_case(e)))
+}
+
+/// The files under `paths`: files as given, folders walked for `.txt` and `.json` files (hidden
+/// entries skipped). Sorted and without repeats, so the order of the arguments does not matter.
+pub fn collect_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, InputError> {
+    let mut files = Vec::new();
+    for path in paths {
+        let metadata = std::fs::metadata(path).map_err(|error| InputError { path: path.clone(), error })?;
+        if !metadata.is_dir() {
+            files.push(path.clone());
+            continue;
+        }
+        let walker = WalkDir::new(path).sort_by_file_name().into_iter().filter_entry(|e| {
+            e.depth() == 0 || !e.file_name().to_str().is_some_and(|n| n.starts_with('.'))
+        });
+        for entry in walker {
+            let entry = entry.map_err(|e| {
+                let path = e.path().map_or_else(|| path.clone(), Path::to_path_buf);
+                InputError { path, error: e.into() }
+            })?;
+            if entry.file_type().is_file() && has_known_extension(entry.path()) {
+                files.push(entry.into_path());
+            }
+        }
+    }
+    files.sort();
+    files.dedup();
+    Ok(files)
+}
+
+/// Reads one file as a source named by its path.
+pub fn read_source(path: &Path) -> Result<Source, InputError> {
+    let bytes = std::fs::read(path).map_err(|error| InputError { path: path.to_path_buf(), error })?;
+    Ok(Source::from_bytes(path.display().to_string(), &bytes))
+}
+
+/// Collects and reads every input file.
+pub fn read_sources(paths: &[PathBuf]) -> Result<SourceDb, InputError> {
+    let mut db = SourceDb::new();
+    for file in collect_files(paths)? {
+        db.add(read_source(&file)?);
+    }
+    Ok(db)
+}
