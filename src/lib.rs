@@ -9,11 +9,13 @@ pub mod diagnostic;
 pub mod fmt;
 pub mod json;
 pub mod lint;
+pub mod merge;
 pub mod model;
 pub mod motions;
 pub mod output;
 pub mod source;
 pub mod syntax;
+pub mod synthetic;
 pub mod workspace;
 
 pub use diagnostic::{Diagnostic, Severity, Summary};

@@ -79,6 +79,29 @@ enum Command {
         /// The code; without it, every rule is listed.
         code: Option<String>,
     },
+    /// Merge subgraphs into one network, removing duplicate units.
+    Merge {
+        /// Files or folders, any dialect, .txt and .json mixed; read in sorted path order.
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// Write the network here (atomically) instead of stdout.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        #[arg(long, value_enum, default_value_t = ConvertTo::Txt)]
+        format: ConvertTo,
+        /// 3: labels and states with ingredients; 2: ingredients ignored; 1: labels only.
+        #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(1..=3))]
+        level: u8,
+        /// Drop units with lint errors (listed on stderr) instead of refusing the input.
+        #[arg(long)]
+        skip_invalid: bool,
+        /// Record where each unit came from: `# from: FILE:LINE` comments, or `sources` in JSON.
+        #[arg(long)]
+        provenance: bool,
+        /// Success-rate file: every motion used must have a rate.
+        #[arg(long, value_name = "FILE")]
+        motions: Option<PathBuf>,
+    },
     /// Convert one subgraph between FOON text and foon's JSON.
     Convert {
         path: PathBuf,
@@ -101,6 +124,9 @@ fn main() -> ExitCode {
         Command::Lint { paths, format, deny, motions } => lint(&paths, format, deny.is_some(), motions.as_deref(), color),
         Command::Fmt { paths, check, write } => fmt(&paths, check, write, color),
         Command::Explain { code } => explain(code.as_deref()),
+        Command::Merge { paths, output, format, level, skip_invalid, provenance, motions } => {
+            merge(&paths, output.as_deref(), format, level, skip_invalid, provenance, motions.as_deref(), color)
+        }
         Command::Convert { path, to, output } => convert(&path, to, output.as_deref(), color),
     };
     match result {
@@ -127,8 +153,7 @@ fn lint(paths: &[PathBuf], format: Format, deny_warnings: bool, motions: Option<
     let mut options = foon::lint::LintOptions::default();
     let mut rate_diagnostics = Vec::new();
     if let Some(path) = motions {
-        let id = db.add(workspace::read_source(path)?);
-        let (rates, found) = foon::motions::parse_rates(db.get(id), id);
+        let (rates, found) = read_rates(&mut db, path)?;
         options.rates = Some(rates);
         rate_diagnostics = found;
     }
@@ -186,6 +211,104 @@ fn fmt(paths: &[PathBuf], check: bool, write: bool, color: ColorChoice) -> CliRe
         eprintln!("{} of {} files reformatted", changed.len(), files.len());
     }
     Ok(if failed || (check && !changed.is_empty()) { FINDINGS } else { 0 })
+}
+
+/// Reads the success-rate file into `db`; its own diagnostics are returned with the table.
+fn read_rates(db: &mut SourceDb, path: &Path) -> Result<(foon::motions::RateTable, Vec<Diagnostic>), InputError> {
+    let id = db.add(workspace::read_source(path)?);
+    Ok(foon::motions::parse_rates(db.get(id), id))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn merge(
+    paths: &[PathBuf],
+    output: Option<&Path>,
+    format: ConvertTo,
+    level: u8,
+    skip_invalid: bool,
+    provenance: bool,
+    motions: Option<&Path>,
+    color: ColorChoice,
+) -> CliResult {
+    use foon::merge::{Level, MergeOptions};
+    let files = workspace::collect_files(paths)?;
+    if files.is_empty() {
+        return Err(format!("no .txt or .json files in {}", join(paths)).into());
+    }
+    let bar = progress_bar(files.len() as u64, "reading");
+    let mut db = SourceDb::new();
+    for path in &files {
+        db.add(workspace::read_source(path)?);
+        bar.inc(1);
+    }
+    let mut options = MergeOptions { level: Level::from_number(level).expect("clap checks the range"), skip_invalid, ..Default::default() };
+    let mut rate_errors = Vec::new();
+    if let Some(path) = motions {
+        let (rates, found) = read_rates(&mut db, path)?;
+        options.lint.rates = Some(rates);
+        rate_errors = found;
+    }
+    if rate_errors.iter().any(|d| d.severity == foon::Severity::Error) {
+        bar.finish_and_clear();
+        print_diagnostics(&db, &rate_errors, color)?;
+        eprintln!("the success-rate file has errors; nothing written");
+        return Ok(FINDINGS);
+    }
+    bar.set_position(0);
+    bar.set_message("merging");
+    let result = foon::merge::merge_with_progress(&db, &options, &mut |n| bar.set_position(n as u64 + 1));
+    bar.finish_and_clear();
+    let merged = match result {
+        Ok(merged) => merged,
+        Err(refused) => {
+            print_diagnostics(&db, &refused.diagnostics, color)?;
+            eprintln!(
+                "error: {} lint errors in the input; nothing written (fix them, or pass --skip-invalid to drop the units that have them)",
+                refused.diagnostics.len()
+            );
+            return Ok(FINDINGS);
+        }
+    };
+    let text = match format {
+        ConvertTo::Txt => foon::merge::to_text(&merged, &db, provenance),
+        ConvertTo::Json => foon::merge::to_json(&merged, &db, provenance),
+    };
+    match output {
+        Some(out) => atomic::write_atomically(out, text.as_bytes()).map_err(|error| InputError { path: out.to_path_buf(), error })?,
+        None => print!("{text}"),
+    }
+    // Merge's own findings in full; other lint warnings only as a count (that is `foon lint`'s job).
+    let own = |d: &&Diagnostic| matches!(d.code, "F601" | "F602" | "F951" | "F952" | "F961") || d.severity == foon::Severity::Error;
+    let shown: Vec<Diagnostic> = merged.diagnostics.iter().filter(own).cloned().collect();
+    print_diagnostics(&db, &shown, color)?;
+    let other = merged.diagnostics.len() - shown.len();
+    for &file in &merged.skipped {
+        eprintln!("skipped: {} (not a subgraph: a kitchen, goal or success-rate file)", db.get(file).name);
+    }
+    for p in &merged.dropped {
+        eprintln!("dropped: {}:{}", db.get(p.file).name, p.line);
+    }
+    let s = merged.stats;
+    eprintln!(
+        "merged {} files: {} units read, {} distinct, {} duplicates removed, {} dropped",
+        s.files, s.units_read, s.distinct, s.duplicates, s.dropped
+    );
+    if other > 0 {
+        eprintln!("({other} other lint warnings in the input; `foon lint` lists them)");
+    }
+    Ok(0)
+}
+
+/// A progress bar on stderr, shown only on a terminal and for long inputs.
+fn progress_bar(len: u64, message: &'static str) -> indicatif::ProgressBar {
+    if len < 200 || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(len).with_message(message);
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{msg:>8} [{bar:40}] {pos}/{len} files") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
 }
 
 fn explain(code: Option<&str>) -> CliResult {

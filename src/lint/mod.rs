@@ -9,6 +9,7 @@ pub mod structure;
 pub mod style;
 pub mod units;
 pub mod values;
+pub mod vocabulary;
 
 use crate::diagnostic::{Diagnostic, Severity, Summary};
 use crate::model::{FunctionalUnit, Network, lower_file};
@@ -79,9 +80,32 @@ pub fn lint_text_with(
     network: &mut Network,
     options: &LintOptions,
 ) -> (Vec<Diagnostic>, Vec<ids::IdUse>) {
+    let linted = check_text(source, file, network, options, None);
+    (linted.diagnostics, linted.id_uses)
+}
+
+/// What linting one text file yields besides its diagnostics.
+#[derive(Debug, Default)]
+pub struct LintedFile {
+    pub diagnostics: Vec<Diagnostic>,
+    pub id_uses: Vec<ids::IdUse>,
+    /// For each syntax unit, its model unit in the network (if it has a motion, inputs and
+    /// outputs) and the span from its first line to its closing `//`.
+    pub units: Vec<(Option<usize>, Span)>,
+}
+
+/// Parses, lowers into `network` and checks one FOON text file; labels are counted into
+/// `vocabulary` when one is given.
+pub fn check_text(
+    source: &Source,
+    file: FileId,
+    network: &mut Network,
+    options: &LintOptions,
+    vocabulary: Option<&mut vocabulary::Vocabulary>,
+) -> LintedFile {
     let parsed = syntax::parse(source, file);
     if let Some(not_foon) = not_foon_text(&parsed, source, file) {
-        return (vec![not_foon], Vec::new());
+        return LintedFile { diagnostics: vec![not_foon], ..LintedFile::default() };
     }
     let units = lower_file(&parsed.file, source, file, network);
     let mut diagnostics = parsed.diagnostics;
@@ -94,8 +118,18 @@ pub fn lint_text_with(
     if let Some(rates) = &options.rates {
         motions::check(&input, rates, &mut diagnostics);
     }
+    if let Some(vocabulary) = vocabulary {
+        vocabulary.count_file(&input);
+    }
     let id_uses = ids::check_file(&input, &mut diagnostics);
-    (diagnostics, id_uses)
+    let lines = &parsed.file.lines;
+    let spans = parsed.file.units.iter().map(|u| {
+        let last = u.terminator.unwrap_or(u.end_line.saturating_sub(1)).min(lines.len().saturating_sub(1));
+        let first = u.first_line.min(last);
+        lines.get(first).map_or(Span::default(), |l| l.span.cover(lines[last].span))
+    });
+    let units = units.iter().copied().zip(spans).collect();
+    LintedFile { diagnostics, id_uses, units }
 }
 
 /// One F110 for a file with unknown lines and no FOON line at all, instead of one F101 a line.
@@ -126,6 +160,7 @@ pub fn lint(db: &SourceDb) -> LintReport {
 
 pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
     let mut network = Network::new();
+    let mut vocabulary = vocabulary::Vocabulary::default();
     let mut diagnostics = Vec::new();
     let mut id_uses = Vec::new();
     for (file, source) in db.iter() {
@@ -134,12 +169,13 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
         } else if crate::motions::looks_like_rate_file(&source.text) {
             diagnostics.extend(crate::motions::parse_rates(source, file).1);
         } else {
-            let (found, uses) = lint_text_with(source, file, &mut network, options);
-            diagnostics.extend(found);
-            id_uses.extend(uses);
+            let linted = check_text(source, file, &mut network, options, Some(&mut vocabulary));
+            diagnostics.extend(linted.diagnostics);
+            id_uses.extend(linted.id_uses);
         }
     }
     ids::check_run(&id_uses, &mut diagnostics);
+    vocabulary.check(&mut diagnostics);
     diagnostics.sort_by_key(|d| (d.file, d.span.start, d.span.end, d.code));
     LintReport { diagnostics, files: db.len() }
 }

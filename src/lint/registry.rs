@@ -17,6 +17,7 @@ pub enum Family {
     Json,
     Vocabulary,
     Motions,
+    Merge,
 }
 
 impl Family {
@@ -32,6 +33,7 @@ impl Family {
             Family::Json => "JSON",
             Family::Vocabulary => "Vocabulary",
             Family::Motions => "Motions",
+            Family::Merge => "Merge",
         }
     }
 }
@@ -266,6 +268,18 @@ pub static RULES: &[Rule] = &[
         "A weighted-FOON rate on a motion line differs from the success-rate file.",
         "Two sources of truth for one number: planning uses the file's rate.",
         "M\tpour\t<Assumed>\tRobot\t0.5   (the file says pour\t0.85)\n", "M\tpour\t<Assumed>\tRobot\t0.85\n"),
+    rule!("F951", "merge-flag-conflict", Merge, Info,
+        "Two copies of one unit differ in their moves flags.",
+        "Merging keeps the first copy; the other copy's flags are lost. Usually one annotator marked a utensil as moving and another did not.",
+        "O\tknife\t1 ... (a.txt)   O\tknife\t0 ... (b.txt), otherwise the same unit", "the same flags in both files"),
+    rule!("F952", "merge-composite-conflict", Merge, Info,
+        "One copy of a unit marks its motion composite (`*`) and another does not.",
+        "Merging keeps the first copy's marker.",
+        "M\tpour*  (a.txt)   M\tpour  (b.txt)", "the same marker in both files"),
+    rule!("F961", "label-variant", Vocabulary, Warning,
+        "A label differs from a more frequent label of the same kind only by a plural ending or one inserted or deleted character.",
+        "Labels are compared exactly, so `tomatoes` and `tomato`, or `drinking glas` and `drinking glass`, are different objects: units that should connect do not. Checked over all files of a run (lint and merge); a one-character difference counts only for labels of six characters or more, and only as an insertion or deletion (`batter` and `butter` are both real).",
+        "O\tdrinking glas\t0   (once; `drinking glass` 40 times)\n", "O\tdrinking glass\t0\n"),
 ];
 
 /// The rule with this code.

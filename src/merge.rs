@@ -1,0 +1,292 @@
+//! `foon merge`: one network from many subgraphs, deduplicated exactly, with provenance.
+//!
+//! Each unit gets a canonical key (motion label, sorted input and output object ids); objects are
+//! hash-consed, so equal objects have equal ids and keys compare in time linear in their size.
+//! One hash map from key to kept unit makes the whole merge linear in the input.
+
+use crate::diagnostic::{Diagnostic, Severity};
+use crate::json::{self, JsonContent};
+use crate::lint::{self, LintOptions, vocabulary::Vocabulary};
+use crate::model::{FunctionalUnit, Network, Object, ObjectId, Relation, State, UnitKey};
+use crate::source::{FileId, SourceDb, Span};
+use rustc_hash::FxHashMap;
+
+/// How much of an object counts for deduplication.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Level {
+    /// Object labels only.
+    Labels,
+    /// Labels and states, ingredient lists ignored.
+    States,
+    /// Labels and full states, ingredients included.
+    #[default]
+    Full,
+}
+
+impl Level {
+    pub fn from_number(n: u8) -> Option<Level> {
+        match n {
+            1 => Some(Level::Labels),
+            2 => Some(Level::States),
+            3 => Some(Level::Full),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct MergeOptions {
+    pub level: Level,
+    /// Drop units with lint errors (and list them) instead of refusing the input.
+    pub skip_invalid: bool,
+    pub lint: LintOptions,
+}
+
+/// Where one copy of a unit was read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Provenance {
+    pub file: FileId,
+    pub line: u32,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct MergeStats {
+    pub files: usize,
+    pub units_read: usize,
+    pub distinct: usize,
+    pub duplicates: usize,
+    pub dropped: usize,
+}
+
+/// A merged network: the distinct units in first-seen order, each with every copy's origin.
+#[derive(Debug, Clone)]
+pub struct Merged {
+    pub network: Network,
+    /// For each unit of `network.units`, the copies merged into it, first one first.
+    pub sources: Vec<Vec<Provenance>>,
+    pub stats: MergeStats,
+    /// Units dropped with `skip_invalid`.
+    pub dropped: Vec<Provenance>,
+    /// Files of other kinds (kitchen and goal lists, success-rate files), not merged.
+    pub skipped: Vec<FileId>,
+    /// Warnings and infos (vocabulary, copy conflicts); errors too when the merge was refused.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Why a merge wrote nothing.
+#[derive(Debug, Clone)]
+pub struct MergeRefused {
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Merges every source of `db` (in its order, which callers make the sorted path order).
+pub fn merge(db: &SourceDb, options: &MergeOptions) -> Result<Merged, MergeRefused> {
+    merge_with_progress(db, options, &mut |_| {})
+}
+
+/// [`merge`], calling `progress` with the number of files read so far (for a progress bar).
+pub fn merge_with_progress(
+    db: &SourceDb,
+    options: &MergeOptions,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Merged, MergeRefused> {
+    let mut reader = Network::new();
+    let mut diagnostics = Vec::new();
+    let mut id_uses = Vec::new();
+    let mut vocabulary = Vocabulary::default();
+    let mut read: Vec<(usize, Provenance)> = Vec::new();
+    let mut dropped = Vec::new();
+    let mut refused = false;
+    let mut skipped = Vec::new();
+    for (file, source) in db.iter() {
+        progress(file.0 as usize);
+        if lint::is_json(&source.name) {
+            match json::read(source, file, &mut reader) {
+                Ok(JsonContent::Units(units)) => {
+                    for unit in units {
+                        let line = unit.origin.line;
+                        reader.units.push(unit);
+                        read.push((reader.units.len() - 1, Provenance { file, line }));
+                    }
+                }
+                Ok(JsonContent::Objects(_)) => skipped.push(file), // a kitchen or goal list
+                Err(d) => {
+                    refused |= !options.skip_invalid;
+                    diagnostics.push(d);
+                }
+            }
+            continue;
+        }
+        if crate::motions::looks_like_rate_file(&source.text) {
+            skipped.push(file);
+            continue;
+        }
+        let linted = lint::check_text(source, file, &mut reader, &options.lint, Some(&mut vocabulary));
+        id_uses.extend(linted.id_uses);
+        let errors: Vec<Span> = linted.diagnostics.iter().filter(|d| d.severity == Severity::Error).map(|d| d.span).collect();
+        let mut unit_errors = vec![false; linted.units.len()];
+        for span in &errors {
+            match linted.units.iter().position(|(_, u)| u.start <= span.start && span.start <= u.end) {
+                Some(i) => unit_errors[i] = true,
+                None => refused |= !options.skip_invalid, // an error outside every unit
+            }
+        }
+        for (i, &(model, span)) in linted.units.iter().enumerate() {
+            let line = source.line_col(span.start as usize).0 as u32;
+            let here = Provenance { file, line };
+            match (model, unit_errors[i]) {
+                (Some(index), false) => read.push((index, Provenance { line: reader.units[index].origin.line, ..here })),
+                (_, true) if options.skip_invalid => dropped.push(here),
+                (_, true) => refused = true,
+                (None, false) => {} // an empty unit: nothing to merge
+            }
+        }
+        diagnostics.extend(linted.diagnostics);
+    }
+    lint::ids::check_run(&id_uses, &mut diagnostics);
+    vocabulary.check(&mut diagnostics);
+    if refused {
+        diagnostics.retain(|d| d.severity == Severity::Error);
+        diagnostics.sort_by_key(|d| (d.file, d.span.start, d.code));
+        return Err(MergeRefused { diagnostics });
+    }
+    diagnostics.retain(|d| d.severity != Severity::Error || options.skip_invalid);
+    let mut merged = deduplicate(reader, &read, options.level, &mut diagnostics);
+    merged.stats.files = db.len() - skipped.len();
+    merged.skipped = skipped;
+    merged.stats.dropped = dropped.len();
+    merged.dropped = dropped;
+    diagnostics.sort_by_key(|d| (d.file, d.span.start, d.code));
+    merged.diagnostics = diagnostics;
+    Ok(merged)
+}
+
+/// Keeps the first unit of each key, in order; later copies add to its provenance.
+fn deduplicate(reader: Network, read: &[(usize, Provenance)], level: Level, diagnostics: &mut Vec<Diagnostic>) -> Merged {
+    let mut coarse = Coarsener::new(level, &reader);
+    let mut kept: FxHashMap<UnitKey, usize> = FxHashMap::default();
+    kept.reserve(read.len());
+    let mut keep: Vec<usize> = Vec::new();
+    let mut sources: Vec<Vec<Provenance>> = Vec::new();
+    for &(index, provenance) in read {
+        let unit = &reader.units[index];
+        let key = match level {
+            Level::Full => unit.key(),
+            _ => unit.key_with(|id| coarse.map(id, &reader)),
+        };
+        match kept.get(&key) {
+            Some(&slot) => {
+                report_conflicts(&reader.units[keep[slot]], unit, &reader, diagnostics);
+                sources[slot].push(provenance);
+            }
+            None => {
+                kept.insert(key, keep.len());
+                keep.push(index);
+                sources.push(vec![provenance]);
+            }
+        }
+    }
+    let units_read = read.len();
+    let distinct = keep.len();
+    let mut network = reader;
+    // `keep` is increasing (units are read in order), so filtering keeps first-seen order.
+    let mut wanted = vec![false; network.units.len()];
+    for &i in &keep {
+        wanted[i] = true;
+    }
+    let all = std::mem::take(&mut network.units);
+    network.units = all.into_iter().enumerate().filter(|(i, _)| wanted[*i]).map(|(_, u)| u).collect();
+    let stats = MergeStats { files: 0, units_read, distinct, duplicates: units_read - distinct, dropped: 0 };
+    Merged { network, sources, stats, dropped: Vec::new(), skipped: Vec::new(), diagnostics: Vec::new() }
+}
+
+fn report_conflicts(first: &FunctionalUnit, copy: &FunctionalUnit, network: &Network, out: &mut Vec<Diagnostic>) {
+    let flags = |u: &FunctionalUnit| {
+        let mut f: Vec<(ObjectId, Option<bool>, bool)> =
+            u.inputs.iter().map(|o| (o.object, o.moves, true)).chain(u.outputs.iter().map(|o| (o.object, o.moves, false))).collect();
+        f.sort_unstable();
+        f
+    };
+    let motion = network.symbols.resolve(copy.motion.label);
+    if flags(first) != flags(copy) {
+        out.push(
+            Diagnostic::new("F951", copy.origin.file, copy.motion.span, format!("a copy of this `{motion}` unit has other moves flags"))
+                .with_label("this copy is merged into the first")
+                .with_secondary(first.origin.file, first.motion.span, "the copy kept")
+                .with_note("the kept copy's flags are written"),
+        );
+    }
+    if first.motion.composite != copy.motion.composite {
+        out.push(
+            Diagnostic::new("F952", copy.origin.file, copy.motion.span, format!("composite marker differs between copies of this `{motion}` unit"))
+                .with_label(if copy.motion.composite { "composite here" } else { "not composite here" })
+                .with_secondary(first.origin.file, first.motion.span, "the copy kept"),
+        );
+    }
+}
+
+/// Maps objects to the coarser objects a lower level compares, memoized per object.
+struct Coarsener {
+    level: Level,
+    memo: Vec<Option<ObjectId>>,
+    table: crate::model::ObjectTable,
+}
+
+impl Coarsener {
+    fn new(level: Level, network: &Network) -> Coarsener {
+        Coarsener { level, memo: vec![None; network.objects.len()], table: Default::default() }
+    }
+
+    fn map(&mut self, id: ObjectId, network: &Network) -> ObjectId {
+        if let Some(Some(mapped)) = self.memo.get(id.0 as usize) {
+            return *mapped;
+        }
+        let object = network.object(id);
+        let states = match self.level {
+            Level::Labels => Vec::new(),
+            Level::States => object
+                .states
+                .iter()
+                .map(|s| match s.relation {
+                    Relation::Ingredients(_) => State::plain(s.name),
+                    _ => s.clone(),
+                })
+                .collect(),
+            Level::Full => object.states.to_vec(),
+        };
+        let mapped = self.table.intern(Object::new(object.label, states));
+        if self.memo.len() <= id.0 as usize {
+            self.memo.resize(id.0 as usize + 1, None);
+        }
+        self.memo[id.0 as usize] = Some(mapped);
+        mapped
+    }
+}
+
+/// The merged network as FOON text (label dialect), with `# from: FILE:LINE` comments before
+/// each unit when `provenance` is set.
+pub fn to_text(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
+    let units = merged.network.units.iter().zip(&merged.sources).map(|(unit, sources)| {
+        let comments = if provenance {
+            sources.iter().map(|p| format!("from: {}:{}", db.get(p.file).name, p.line)).collect()
+        } else {
+            Vec::new()
+        };
+        (unit, comments)
+    });
+    crate::output::text::write_units(&[], units, &merged.network)
+}
+
+/// The merged network as foon's JSON document; `sources` per unit when `provenance` is set.
+pub fn to_json(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
+    let units = merged.network.units.iter().zip(&merged.sources).map(|(unit, sources)| {
+        let records = if provenance {
+            sources.iter().map(|p| json::SourceRecord { file: db.get(p.file).name.clone(), line: p.line }).collect()
+        } else {
+            Vec::new()
+        };
+        (unit, records)
+    });
+    let document = json::document_from_units(units, &merged.network);
+    serde_json::to_string_pretty(&document).expect("plain data serializes") + "\n"
+}
