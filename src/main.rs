@@ -102,6 +102,16 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         motions: Option<PathBuf>,
     },
+    /// Report a network's motions against a success-rate file: rates, use counts, gaps.
+    Motions {
+        /// The success-rate file (`motion⇥rate` lines).
+        rates: PathBuf,
+        /// The network: files or folders of subgraphs (merged in memory).
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+    },
     /// Convert one subgraph between FOON text and foon's JSON.
     Convert {
         path: PathBuf,
@@ -127,6 +137,7 @@ fn main() -> ExitCode {
         Command::Merge { paths, output, format, level, skip_invalid, provenance, motions } => {
             merge(&paths, output.as_deref(), format, level, skip_invalid, provenance, motions.as_deref(), color)
         }
+        Command::Motions { rates, paths, format } => motions(&rates, &paths, format, color),
         Command::Convert { path, to, output } => convert(&path, to, output.as_deref(), color),
     };
     match result {
@@ -297,6 +308,36 @@ fn merge(
         eprintln!("({other} other lint warnings in the input; `foon lint` lists them)");
     }
     Ok(0)
+}
+
+fn motions(rates: &Path, paths: &[PathBuf], format: Format, color: ColorChoice) -> CliResult {
+    let mut db = workspace::read_sources(paths)?;
+    if db.is_empty() {
+        return Err(format!("no .txt or .json files in {}", join(paths)).into());
+    }
+    let network_files = db.len();
+    let (table, rate_diagnostics) = read_rates(&mut db, rates)?;
+    if !rate_diagnostics.is_empty() {
+        print_diagnostics(&db, &rate_diagnostics, color)?;
+    }
+    // Merge the network files only (the rate file is the last source).
+    let mut network_db = SourceDb::new();
+    for (id, source) in db.iter().take(network_files) {
+        let _ = id;
+        network_db.add(source.clone());
+    }
+    let options = foon::merge::MergeOptions { skip_invalid: true, ..Default::default() };
+    let merged = foon::merge::merge(&network_db, &options).map_err(|_| "the network could not be read")?;
+    if merged.stats.dropped > 0 {
+        eprintln!("note: {} units with lint errors were left out (`foon lint` lists them)", merged.stats.dropped);
+    }
+    let report = foon::motions::MotionReport::new(&table, &merged.network);
+    match format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&report)?),
+        Format::Human => print!("{}", report.to_text()),
+    }
+    let rate_errors = rate_diagnostics.iter().any(|d| d.severity == foon::Severity::Error);
+    Ok(if report.missing.is_empty() && !rate_errors { 0 } else { FINDINGS })
 }
 
 /// A progress bar on stderr, shown only on a terminal and for long inputs.

@@ -122,3 +122,58 @@ pub fn parse_rates(source: &Source, file: FileId) -> (RateTable, Vec<Diagnostic>
     }
     (table, diagnostics)
 }
+
+/// One motion of a network with its rate and use count.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MotionUse {
+    pub motion: String,
+    /// `None` when the rate file lacks it.
+    pub rate: Option<f64>,
+    /// Distinct units that use it.
+    pub units: usize,
+}
+
+/// `foon motions`: the network's motions against the rate file.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MotionReport {
+    /// Every motion used, most used first (ties alphabetical).
+    pub motions: Vec<MotionUse>,
+    /// Used but without a rate.
+    pub missing: Vec<String>,
+    /// In the rate file but used by no unit.
+    pub unused: Vec<String>,
+}
+
+impl MotionReport {
+    pub fn new(rates: &RateTable, network: &crate::model::Network) -> MotionReport {
+        let mut counts: FxHashMap<String, usize> = FxHashMap::default();
+        for unit in &network.units {
+            let label = network.symbols.resolve(unit.motion.label);
+            let name = if unit.motion.composite { format!("{label}*") } else { label.to_string() };
+            *counts.entry(name).or_default() += 1;
+        }
+        let mut motions: Vec<MotionUse> =
+            counts.into_iter().map(|(motion, units)| MotionUse { rate: rates.rate(&motion), motion, units }).collect();
+        motions.sort_by(|a, b| b.units.cmp(&a.units).then_with(|| a.motion.cmp(&b.motion)));
+        let missing = motions.iter().filter(|m| m.rate.is_none()).map(|m| m.motion.clone()).collect();
+        let used: rustc_hash::FxHashSet<&str> =
+            motions.iter().flat_map(|m| [m.motion.as_str(), m.motion.strip_suffix('*').unwrap_or(&m.motion)]).collect();
+        let unused = rates.entries.iter().filter(|e| !used.contains(e.motion.as_str())).map(|e| e.motion.clone()).collect();
+        MotionReport { motions, missing, unused }
+    }
+
+    pub fn to_text(&self) -> String {
+        use std::fmt::Write;
+        let mut out = String::new();
+        let width = self.motions.iter().map(|m| m.motion.chars().count()).max().unwrap_or(6).max(6);
+        let _ = writeln!(out, "{:<width$}  {:>6}  {:>5}", "motion", "rate", "units");
+        for m in &self.motions {
+            let rate = m.rate.map_or_else(|| "-".to_string(), |r| format!("{r:.2}"));
+            let _ = writeln!(out, "{:<width$}  {:>6}  {:>5}", m.motion, rate, m.units);
+        }
+        let list = |names: &[String]| if names.is_empty() { "none".to_string() } else { names.join(", ") };
+        let _ = writeln!(out, "\nused without a rate ({}): {}", self.missing.len(), list(&self.missing));
+        let _ = writeln!(out, "rated but never used ({}): {}", self.unused.len(), list(&self.unused));
+        out
+    }
+}
