@@ -181,7 +181,14 @@ fn independent_keys(text: &str, skip_lines: &HashSet<usize>) -> Vec<String> {
     for (i, raw) in text.lines().enumerate() {
         let line = raw.trim_end_matches('\r');
         let number = i + 1;
-        let fields: Vec<&str> = line.split('\t').map(str::trim).collect();
+        let mut fields: Vec<&str> = line.split('\t').map(str::trim).collect();
+        // The format allows a space where the TAB before a related value belongs (`under [pan]`).
+        if fields.len() == 2 && fields[0].starts_with('S') {
+            if let Some(at) = fields[1].find(" [").or_else(|| fields[1].find(" {")) {
+                let (name, value) = fields[1].split_at(at);
+                fields = vec![fields[0], name.trim(), value.trim()];
+            }
+        }
         let tag = fields[0];
         if tag == "//" {
             if motions == 1 && !inputs.is_empty() && !outputs.is_empty() && !skip_lines.contains(&start_line) {
