@@ -13,14 +13,22 @@ pub fn convert(source: &Source, file: FileId, to_json: bool) -> Result<String, V
         match json::read(source, file, &mut network).map_err(|d| vec![d])? {
             JsonContent::Units(units) => units,
             JsonContent::Objects(_) => {
-                let d = Diagnostic::new("F802", file, Span::new(0, 0), "a kitchen or goal list is not a subgraph")
-                    .with_note("convert reads subgraphs: FOON text or a subgraph JSON document");
+                let d = Diagnostic::new(
+                    "F802",
+                    file,
+                    Span::new(0, 0),
+                    "a kitchen or goal list is not a subgraph",
+                )
+                .with_note("convert reads subgraphs: FOON text or a subgraph JSON document");
                 return Err(vec![d]);
             }
         }
     } else {
         let (diagnostics, _) = lint::lint_text(source, file, &mut Network::new());
-        let errors: Vec<Diagnostic> = diagnostics.into_iter().filter(|d| d.severity == Severity::Error).collect();
+        let errors: Vec<Diagnostic> = diagnostics
+            .into_iter()
+            .filter(|d| d.severity == Severity::Error)
+            .collect();
         if !errors.is_empty() {
             return Err(errors);
         }
@@ -31,10 +39,19 @@ pub fn convert(source: &Source, file: FileId, to_json: bool) -> Result<String, V
         units
     };
     if to_json {
-        let lines = units.iter().map(|u| vec![json::SourceRecord { file: source.name.clone(), line: u.origin.line }]);
+        let lines = units.iter().map(|u| {
+            vec![json::SourceRecord {
+                file: source.name.clone(),
+                line: u.origin.line,
+            }]
+        });
         let document = json::document_from_units(units.iter().zip(lines), &network);
         Ok(serde_json::to_string_pretty(&document).expect("plain data serializes") + "\n")
     } else {
-        Ok(crate::output::text::write_units(&[], units.iter().map(|u| (u, Vec::new())), &network))
+        Ok(crate::output::text::write_units(
+            &[],
+            units.iter().map(|u| (u, Vec::new())),
+            &network,
+        ))
     }
 }

@@ -50,7 +50,12 @@ pub struct Diagnostic {
 
 impl Diagnostic {
     /// A diagnostic with the registry's default severity for `code`.
-    pub fn new(code: &'static str, file: FileId, span: Span, message: impl Into<String>) -> Diagnostic {
+    pub fn new(
+        code: &'static str,
+        file: FileId,
+        span: Span,
+        message: impl Into<String>,
+    ) -> Diagnostic {
         Diagnostic {
             code,
             severity: crate::lint::registry::default_severity(code),
@@ -69,8 +74,17 @@ impl Diagnostic {
         self
     }
 
-    pub fn with_secondary(mut self, file: FileId, span: Span, message: impl Into<String>) -> Diagnostic {
-        self.secondary.push(Label { file, span, message: message.into() });
+    pub fn with_secondary(
+        mut self,
+        file: FileId,
+        span: Span,
+        message: impl Into<String>,
+    ) -> Diagnostic {
+        self.secondary.push(Label {
+            file,
+            span,
+            message: message.into(),
+        });
         self
     }
 
@@ -117,7 +131,10 @@ pub struct Summary {
 
 impl Summary {
     pub fn count(files: usize, diagnostics: &[Diagnostic]) -> Summary {
-        let mut summary = Summary { files, ..Summary::default() };
+        let mut summary = Summary {
+            files,
+            ..Summary::default()
+        };
         for d in diagnostics {
             match d.severity {
                 Severity::Error => summary.errors += 1,

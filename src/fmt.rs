@@ -8,7 +8,11 @@ use crate::syntax;
 /// The canonical text, or the parse errors that prevent formatting.
 pub fn format_source(source: &Source, file: FileId) -> Result<String, Vec<Diagnostic>> {
     let parsed = syntax::parse(source, file);
-    let errors: Vec<Diagnostic> = parsed.diagnostics.into_iter().filter(|d| d.severity == Severity::Error).collect();
+    let errors: Vec<Diagnostic> = parsed
+        .diagnostics
+        .into_iter()
+        .filter(|d| d.severity == Severity::Error)
+        .collect();
     if !errors.is_empty() {
         return Err(errors);
     }

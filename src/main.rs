@@ -1,6 +1,11 @@
 //! The `foon` command: argument parsing, printing and exit codes. All work is done by the library.
 
 use clap::{Parser, Subcommand, ValueEnum};
+
+/// glibc malloc fragments badly under the many small, short-lived allocations of parsing
+/// (a 1M-unit merge spent a fifth of its time in malloc_consolidate); mimalloc does not.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use codespan_reporting::term::termcolor::{ColorChoice, StandardStream};
 use foon::output::{atomic, human, json_report};
 use foon::workspace::{self, InputError};
@@ -14,7 +19,11 @@ const FINDINGS: u8 = 1;
 const USAGE: u8 = 2;
 
 #[derive(Parser)]
-#[command(name = "foon", version, about = "Lint, format, merge and plan with FOON annotations")]
+#[command(
+    name = "foon",
+    version,
+    about = "Lint, format, merge and plan with FOON annotations"
+)]
 struct Cli {
     /// When to colour output.
     #[arg(long, value_enum, default_value_t = Color::Auto, global = true)]
@@ -131,13 +140,41 @@ fn main() -> ExitCode {
         Color::Always => ColorChoice::Always,
     };
     let result = match cli.command {
-        Command::Lint { paths, format, deny, motions } => lint(&paths, format, deny.is_some(), motions.as_deref(), color),
-        Command::Fmt { paths, check, write } => fmt(&paths, check, write, color),
+        Command::Lint {
+            paths,
+            format,
+            deny,
+            motions,
+        } => lint(&paths, format, deny.is_some(), motions.as_deref(), color),
+        Command::Fmt {
+            paths,
+            check,
+            write,
+        } => fmt(&paths, check, write, color),
         Command::Explain { code } => explain(code.as_deref()),
-        Command::Merge { paths, output, format, level, skip_invalid, provenance, motions } => {
-            merge(&paths, output.as_deref(), format, level, skip_invalid, provenance, motions.as_deref(), color)
-        }
-        Command::Motions { rates, paths, format } => motions(&rates, &paths, format, color),
+        Command::Merge {
+            paths,
+            output,
+            format,
+            level,
+            skip_invalid,
+            provenance,
+            motions,
+        } => merge(
+            &paths,
+            output.as_deref(),
+            format,
+            level,
+            skip_invalid,
+            provenance,
+            motions.as_deref(),
+            color,
+        ),
+        Command::Motions {
+            rates,
+            paths,
+            format,
+        } => motions(&rates, &paths, format, color),
         Command::Convert { path, to, output } => convert(&path, to, output.as_deref(), color),
     };
     match result {
@@ -151,12 +188,22 @@ fn main() -> ExitCode {
 
 type CliResult = Result<u8, Box<dyn std::error::Error>>;
 
-fn print_diagnostics(db: &SourceDb, diagnostics: &[Diagnostic], color: ColorChoice) -> std::io::Result<()> {
+fn print_diagnostics(
+    db: &SourceDb,
+    diagnostics: &[Diagnostic],
+    color: ColorChoice,
+) -> std::io::Result<()> {
     let mut stderr = StandardStream::stderr(color);
     human::write_diagnostics(&mut stderr, db, diagnostics)
 }
 
-fn lint(paths: &[PathBuf], format: Format, deny_warnings: bool, motions: Option<&Path>, color: ColorChoice) -> CliResult {
+fn lint(
+    paths: &[PathBuf],
+    format: Format,
+    deny_warnings: bool,
+    motions: Option<&Path>,
+    color: ColorChoice,
+) -> CliResult {
     let mut db = workspace::read_sources(paths)?;
     if db.is_empty() {
         return Err(format!("no .txt or .json files in {}", join(paths)).into());
@@ -172,19 +219,28 @@ fn lint(paths: &[PathBuf], format: Format, deny_warnings: bool, motions: Option<
     report.diagnostics.extend(rate_diagnostics);
     let summary = report.summary();
     match format {
-        Format::Json => println!("{}", json_report::to_string(&db, &report.diagnostics, summary)),
+        Format::Json => println!(
+            "{}",
+            json_report::to_string(&db, &report.diagnostics, summary)
+        ),
         Format::Human => {
             let mut stdout = StandardStream::stdout(color);
             human::write_diagnostics(&mut stdout, &db, &report.diagnostics)?;
             writeln!(stdout, "{}", human::summary_line(&summary))?;
         }
     }
-    Ok(if report.fails(deny_warnings) { FINDINGS } else { 0 })
+    Ok(if report.fails(deny_warnings) {
+        FINDINGS
+    } else {
+        0
+    })
 }
 
 fn fmt(paths: &[PathBuf], check: bool, write: bool, color: ColorChoice) -> CliResult {
-    let files: Vec<PathBuf> =
-        workspace::collect_files(paths)?.into_iter().filter(|p| !foon::lint::is_json(&p.to_string_lossy())).collect();
+    let files: Vec<PathBuf> = workspace::collect_files(paths)?
+        .into_iter()
+        .filter(|p| !foon::lint::is_json(&p.to_string_lossy()))
+        .collect();
     if !check && !write && files.len() != 1 {
         return Err("fmt prints one file to stdout; give one file, or --check or --write".into());
     }
@@ -203,8 +259,12 @@ fn fmt(paths: &[PathBuf], check: bool, write: bool, color: ColorChoice) -> CliRe
                 if text != source.text {
                     changed.push(path.clone());
                     if write {
-                        atomic::write_atomically(path, text.as_bytes())
-                            .map_err(|error| InputError { path: path.clone(), error })?;
+                        atomic::write_atomically(path, text.as_bytes()).map_err(|error| {
+                            InputError {
+                                path: path.clone(),
+                                error,
+                            }
+                        })?;
                     }
                 }
             }
@@ -216,16 +276,27 @@ fn fmt(paths: &[PathBuf], check: bool, write: bool, color: ColorChoice) -> CliRe
             println!("{}", path.display());
         }
         if !changed.is_empty() {
-            eprintln!("{} of {} files would be reformatted", changed.len(), files.len());
+            eprintln!(
+                "{} of {} files would be reformatted",
+                changed.len(),
+                files.len()
+            );
         }
     } else if write {
         eprintln!("{} of {} files reformatted", changed.len(), files.len());
     }
-    Ok(if failed || (check && !changed.is_empty()) { FINDINGS } else { 0 })
+    Ok(if failed || (check && !changed.is_empty()) {
+        FINDINGS
+    } else {
+        0
+    })
 }
 
 /// Reads the success-rate file into `db`; its own diagnostics are returned with the table.
-fn read_rates(db: &mut SourceDb, path: &Path) -> Result<(foon::motions::RateTable, Vec<Diagnostic>), InputError> {
+fn read_rates(
+    db: &mut SourceDb,
+    path: &Path,
+) -> Result<(foon::motions::RateTable, Vec<Diagnostic>), InputError> {
     let id = db.add(workspace::read_source(path)?);
     Ok(foon::motions::parse_rates(db.get(id), id))
 }
@@ -252,14 +323,21 @@ fn merge(
         db.add(workspace::read_source(path)?);
         bar.inc(1);
     }
-    let mut options = MergeOptions { level: Level::from_number(level).expect("clap checks the range"), skip_invalid, ..Default::default() };
+    let mut options = MergeOptions {
+        level: Level::from_number(level).expect("clap checks the range"),
+        skip_invalid,
+        ..Default::default()
+    };
     let mut rate_errors = Vec::new();
     if let Some(path) = motions {
         let (rates, found) = read_rates(&mut db, path)?;
         options.lint.rates = Some(rates);
         rate_errors = found;
     }
-    if rate_errors.iter().any(|d| d.severity == foon::Severity::Error) {
+    if rate_errors
+        .iter()
+        .any(|d| d.severity == foon::Severity::Error)
+    {
         bar.finish_and_clear();
         print_diagnostics(&db, &rate_errors, color)?;
         eprintln!("the success-rate file has errors; nothing written");
@@ -267,7 +345,8 @@ fn merge(
     }
     bar.set_position(0);
     bar.set_message("merging");
-    let result = foon::merge::merge_with_progress(&db, &options, &mut |n| bar.set_position(n as u64 + 1));
+    let result =
+        foon::merge::merge_with_progress(&db, &options, &mut |n| bar.set_position(n as u64 + 1));
     bar.finish_and_clear();
     let merged = match result {
         Ok(merged) => merged,
@@ -285,16 +364,27 @@ fn merge(
         ConvertTo::Json => foon::merge::to_json(&merged, &db, provenance),
     };
     match output {
-        Some(out) => atomic::write_atomically(out, text.as_bytes()).map_err(|error| InputError { path: out.to_path_buf(), error })?,
+        Some(out) => {
+            atomic::write_atomically(out, text.as_bytes()).map_err(|error| InputError {
+                path: out.to_path_buf(),
+                error,
+            })?
+        }
         None => print!("{text}"),
     }
     // Merge's own findings in full; other lint warnings only as a count (that is `foon lint`'s job).
-    let own = |d: &&Diagnostic| matches!(d.code, "F601" | "F602" | "F951" | "F952" | "F961") || d.severity == foon::Severity::Error;
+    let own = |d: &&Diagnostic| {
+        matches!(d.code, "F601" | "F602" | "F951" | "F952" | "F961")
+            || d.severity == foon::Severity::Error
+    };
     let shown: Vec<Diagnostic> = merged.diagnostics.iter().filter(own).cloned().collect();
     print_diagnostics(&db, &shown, color)?;
     let other = merged.diagnostics.len() - shown.len();
     for &file in &merged.skipped {
-        eprintln!("skipped: {} (not a subgraph: a kitchen, goal or success-rate file)", db.get(file).name);
+        eprintln!(
+            "skipped: {} (not a subgraph: a kitchen, goal or success-rate file)",
+            db.get(file).name
+        );
     }
     for p in &merged.dropped {
         eprintln!("dropped: {}:{}", db.get(p.file).name, p.line);
@@ -326,18 +416,31 @@ fn motions(rates: &Path, paths: &[PathBuf], format: Format, color: ColorChoice) 
         let _ = id;
         network_db.add(source.clone());
     }
-    let options = foon::merge::MergeOptions { skip_invalid: true, ..Default::default() };
-    let merged = foon::merge::merge(&network_db, &options).map_err(|_| "the network could not be read")?;
+    let options = foon::merge::MergeOptions {
+        skip_invalid: true,
+        ..Default::default()
+    };
+    let merged =
+        foon::merge::merge(&network_db, &options).map_err(|_| "the network could not be read")?;
     if merged.stats.dropped > 0 {
-        eprintln!("note: {} units with lint errors were left out (`foon lint` lists them)", merged.stats.dropped);
+        eprintln!(
+            "note: {} units with lint errors were left out (`foon lint` lists them)",
+            merged.stats.dropped
+        );
     }
     let report = foon::motions::MotionReport::new(&table, &merged.network);
     match format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&report)?),
         Format::Human => print!("{}", report.to_text()),
     }
-    let rate_errors = rate_diagnostics.iter().any(|d| d.severity == foon::Severity::Error);
-    Ok(if report.missing.is_empty() && !rate_errors { 0 } else { FINDINGS })
+    let rate_errors = rate_diagnostics
+        .iter()
+        .any(|d| d.severity == foon::Severity::Error);
+    Ok(if report.missing.is_empty() && !rate_errors {
+        0
+    } else {
+        FINDINGS
+    })
 }
 
 /// A progress bar on stderr, shown only on a terminal and for long inputs.
@@ -346,7 +449,9 @@ fn progress_bar(len: u64, message: &'static str) -> indicatif::ProgressBar {
         return indicatif::ProgressBar::hidden();
     }
     let bar = indicatif::ProgressBar::new(len).with_message(message);
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{msg:>8} [{bar:40}] {pos}/{len} files") {
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{msg:>8} [{bar:40}] {pos}/{len} files")
+    {
         bar.set_style(style.progress_chars("=> "));
     }
     bar
@@ -356,7 +461,13 @@ fn explain(code: Option<&str>) -> CliResult {
     use foon::lint::registry;
     let Some(code) = code else {
         for rule in registry::RULES {
-            println!("{}  {:<24} {:<8} {}", rule.code, rule.name, rule.severity.as_str(), rule.summary);
+            println!(
+                "{}  {:<24} {:<8} {}",
+                rule.code,
+                rule.name,
+                rule.severity.as_str(),
+                rule.summary
+            );
         }
         return Ok(0);
     };
@@ -380,13 +491,21 @@ fn convert(path: &Path, to: ConvertTo, output: Option<&Path>, color: ColorChoice
         }
     };
     match output {
-        Some(out) => atomic::write_atomically(out, converted.as_bytes())
-            .map_err(|error| InputError { path: out.to_path_buf(), error })?,
+        Some(out) => {
+            atomic::write_atomically(out, converted.as_bytes()).map_err(|error| InputError {
+                path: out.to_path_buf(),
+                error,
+            })?
+        }
         None => print!("{converted}"),
     }
     Ok(0)
 }
 
 fn join(paths: &[PathBuf]) -> String {
-    paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
+    paths
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
 }

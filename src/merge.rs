@@ -121,12 +121,27 @@ pub fn merge_with_progress(
             skipped.push(file);
             continue;
         }
-        let linted = lint::check_text(source, file, &mut reader, &options.lint, Some(&mut vocabulary));
+        let linted = lint::check_text(
+            source,
+            file,
+            &mut reader,
+            &options.lint,
+            Some(&mut vocabulary),
+        );
         id_uses.extend(linted.id_uses);
-        let errors: Vec<Span> = linted.diagnostics.iter().filter(|d| d.severity == Severity::Error).map(|d| d.span).collect();
+        let errors: Vec<Span> = linted
+            .diagnostics
+            .iter()
+            .filter(|d| d.severity == Severity::Error)
+            .map(|d| d.span)
+            .collect();
         let mut unit_errors = vec![false; linted.units.len()];
         for span in &errors {
-            match linted.units.iter().position(|(_, u)| u.start <= span.start && span.start <= u.end) {
+            match linted
+                .units
+                .iter()
+                .position(|(_, u)| u.start <= span.start && span.start <= u.end)
+            {
                 Some(i) => unit_errors[i] = true,
                 None => refused |= !options.skip_invalid, // an error outside every unit
             }
@@ -135,7 +150,13 @@ pub fn merge_with_progress(
             let line = source.line_col(span.start as usize).0 as u32;
             let here = Provenance { file, line };
             match (model, unit_errors[i]) {
-                (Some(index), false) => read.push((index, Provenance { line: reader.units[index].origin.line, ..here })),
+                (Some(index), false) => read.push((
+                    index,
+                    Provenance {
+                        line: reader.units[index].origin.line,
+                        ..here
+                    },
+                )),
                 (_, true) if options.skip_invalid => dropped.push(here),
                 (_, true) => refused = true,
                 (None, false) => {} // an empty unit: nothing to merge
@@ -162,7 +183,12 @@ pub fn merge_with_progress(
 }
 
 /// Keeps the first unit of each key, in order; later copies add to its provenance.
-fn deduplicate(reader: Network, read: &[(usize, Provenance)], level: Level, diagnostics: &mut Vec<Diagnostic>) -> Merged {
+fn deduplicate(
+    reader: Network,
+    read: &[(usize, Provenance)],
+    level: Level,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Merged {
     let mut coarse = Coarsener::new(level, &reader);
     let mut kept: FxHashMap<UnitKey, usize> = FxHashMap::default();
     kept.reserve(read.len());
@@ -195,32 +221,73 @@ fn deduplicate(reader: Network, read: &[(usize, Provenance)], level: Level, diag
         wanted[i] = true;
     }
     let all = std::mem::take(&mut network.units);
-    network.units = all.into_iter().enumerate().filter(|(i, _)| wanted[*i]).map(|(_, u)| u).collect();
-    let stats = MergeStats { files: 0, units_read, distinct, duplicates: units_read - distinct, dropped: 0 };
-    Merged { network, sources, stats, dropped: Vec::new(), skipped: Vec::new(), diagnostics: Vec::new() }
+    network.units = all
+        .into_iter()
+        .enumerate()
+        .filter(|(i, _)| wanted[*i])
+        .map(|(_, u)| u)
+        .collect();
+    let stats = MergeStats {
+        files: 0,
+        units_read,
+        distinct,
+        duplicates: units_read - distinct,
+        dropped: 0,
+    };
+    Merged {
+        network,
+        sources,
+        stats,
+        dropped: Vec::new(),
+        skipped: Vec::new(),
+        diagnostics: Vec::new(),
+    }
 }
 
-fn report_conflicts(first: &FunctionalUnit, copy: &FunctionalUnit, network: &Network, out: &mut Vec<Diagnostic>) {
+fn report_conflicts(
+    first: &FunctionalUnit,
+    copy: &FunctionalUnit,
+    network: &Network,
+    out: &mut Vec<Diagnostic>,
+) {
     let flags = |u: &FunctionalUnit| {
-        let mut f: Vec<(ObjectId, Option<bool>, bool)> =
-            u.inputs.iter().map(|o| (o.object, o.moves, true)).chain(u.outputs.iter().map(|o| (o.object, o.moves, false))).collect();
+        let mut f: Vec<(ObjectId, Option<bool>, bool)> = u
+            .inputs
+            .iter()
+            .map(|o| (o.object, o.moves, true))
+            .chain(u.outputs.iter().map(|o| (o.object, o.moves, false)))
+            .collect();
         f.sort_unstable();
         f
     };
     let motion = network.symbols.resolve(copy.motion.label);
     if flags(first) != flags(copy) {
         out.push(
-            Diagnostic::new("F951", copy.origin.file, copy.motion.span, format!("a copy of this `{motion}` unit has other moves flags"))
-                .with_label("this copy is merged into the first")
-                .with_secondary(first.origin.file, first.motion.span, "the copy kept")
-                .with_note("the kept copy's flags are written"),
+            Diagnostic::new(
+                "F951",
+                copy.origin.file,
+                copy.motion.span,
+                format!("a copy of this `{motion}` unit has other moves flags"),
+            )
+            .with_label("this copy is merged into the first")
+            .with_secondary(first.origin.file, first.motion.span, "the copy kept")
+            .with_note("the kept copy's flags are written"),
         );
     }
     if first.motion.composite != copy.motion.composite {
         out.push(
-            Diagnostic::new("F952", copy.origin.file, copy.motion.span, format!("composite marker differs between copies of this `{motion}` unit"))
-                .with_label(if copy.motion.composite { "composite here" } else { "not composite here" })
-                .with_secondary(first.origin.file, first.motion.span, "the copy kept"),
+            Diagnostic::new(
+                "F952",
+                copy.origin.file,
+                copy.motion.span,
+                format!("composite marker differs between copies of this `{motion}` unit"),
+            )
+            .with_label(if copy.motion.composite {
+                "composite here"
+            } else {
+                "not composite here"
+            })
+            .with_secondary(first.origin.file, first.motion.span, "the copy kept"),
         );
     }
 }
@@ -234,7 +301,11 @@ struct Coarsener {
 
 impl Coarsener {
     fn new(level: Level, network: &Network) -> Coarsener {
-        Coarsener { level, memo: vec![None; network.objects.len()], table: Default::default() }
+        Coarsener {
+            level,
+            memo: vec![None; network.objects.len()],
+            table: Default::default(),
+        }
     }
 
     fn map(&mut self, id: ObjectId, network: &Network) -> ObjectId {
@@ -266,27 +337,46 @@ impl Coarsener {
 /// The merged network as FOON text (label dialect), with `# from: FILE:LINE` comments before
 /// each unit when `provenance` is set.
 pub fn to_text(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    let units = merged.network.units.iter().zip(&merged.sources).map(|(unit, sources)| {
-        let comments = if provenance {
-            sources.iter().map(|p| format!("from: {}:{}", db.get(p.file).name, p.line)).collect()
-        } else {
-            Vec::new()
-        };
-        (unit, comments)
-    });
+    let units = merged
+        .network
+        .units
+        .iter()
+        .zip(&merged.sources)
+        .map(|(unit, sources)| {
+            let comments = if provenance {
+                sources
+                    .iter()
+                    .map(|p| format!("from: {}:{}", db.get(p.file).name, p.line))
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            (unit, comments)
+        });
     crate::output::text::write_units(&[], units, &merged.network)
 }
 
 /// The merged network as foon's JSON document; `sources` per unit when `provenance` is set.
 pub fn to_json(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    let units = merged.network.units.iter().zip(&merged.sources).map(|(unit, sources)| {
-        let records = if provenance {
-            sources.iter().map(|p| json::SourceRecord { file: db.get(p.file).name.clone(), line: p.line }).collect()
-        } else {
-            Vec::new()
-        };
-        (unit, records)
-    });
+    let units = merged
+        .network
+        .units
+        .iter()
+        .zip(&merged.sources)
+        .map(|(unit, sources)| {
+            let records = if provenance {
+                sources
+                    .iter()
+                    .map(|p| json::SourceRecord {
+                        file: db.get(p.file).name.clone(),
+                        line: p.line,
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            (unit, records)
+        });
     let document = json::document_from_units(units, &merged.network);
     serde_json::to_string_pretty(&document).expect("plain data serializes") + "\n"
 }

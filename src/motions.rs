@@ -30,7 +30,10 @@ impl RateTable {
     }
 
     pub fn entry(&self, motion: &str) -> Option<&RateEntry> {
-        let found = self.index.get(motion).or_else(|| self.index.get(motion.strip_suffix('*')?.trim_end()));
+        let found = self
+            .index
+            .get(motion)
+            .or_else(|| self.index.get(motion.strip_suffix('*')?.trim_end()));
         found.map(|&i| &self.entries[i])
     }
 
@@ -48,17 +51,40 @@ impl RateTable {
 /// Whether a text looks like a rate file: every line that is not blank or a comment is a label
 /// and a number.
 pub fn looks_like_rate_file(text: &str) -> bool {
-    let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')).peekable();
-    lines.peek().is_some()
-        && lines.all(|line| {
-            line.rsplit_once(['\t', ' ']).is_some_and(|(name, rate)| !name.trim().is_empty() && rate.parse::<f64>().is_ok())
-                && !line.starts_with("//")
-        })
+    let mut lines = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .peekable();
+    lines.peek().is_some() && lines.all(is_rate_line)
+}
+
+/// `motion⇥rate` (exactly two TAB-separated fields), or `motion rate` on a line with no TAB; the
+/// motion is not a FOON tag, so `O⇥egg⇥1` is not a rate line.
+fn is_rate_line(line: &str) -> bool {
+    let (name, rate) = if line.contains('\t') {
+        match line.split_once('\t') {
+            Some((name, rate)) if !rate.contains('\t') => (name.trim(), rate.trim()),
+            _ => return false,
+        }
+    } else {
+        match line.rsplit_once(' ') {
+            Some((name, rate)) => (name.trim(), rate.trim()),
+            None => return false,
+        }
+    };
+    let mut chars = name.split([' ', '\t']).next().unwrap_or("").chars();
+    let tag_like =
+        matches!(chars.next(), Some('O' | 'S' | 'M')) && chars.all(|c| c.is_ascii_digit());
+    !name.is_empty() && !tag_like && !name.starts_with("//") && rate.parse::<f64>().is_ok()
 }
 
 /// Parses a rate file. Problems are diagnostics with exact positions; good lines are kept.
 pub fn parse_rates(source: &Source, file: FileId) -> (RateTable, Vec<Diagnostic>) {
-    let mut table = RateTable { file, ..RateTable::default() };
+    let mut table = RateTable {
+        file,
+        ..RateTable::default()
+    };
     let mut diagnostics = Vec::new();
     let mut offset = 0;
     let text = source.text.strip_prefix('\u{feff}').unwrap_or(&source.text);
@@ -75,7 +101,9 @@ pub fn parse_rates(source: &Source, file: FileId) -> (RateTable, Vec<Diagnostic>
             let d = Diagnostic::new("F901", file, line_span, "rate line without a TAB")
                 .with_label("expected `motion⇥rate`");
             diagnostics.push(match line.rsplit_once(' ') {
-                Some((name, rate)) if rate.parse::<f64>().is_ok() => d.with_help(format!("{}⇥{rate}", name.trim_end())),
+                Some((name, rate)) if rate.parse::<f64>().is_ok() => {
+                    d.with_help(format!("{}⇥{rate}", name.trim_end()))
+                }
                 _ => d,
             });
             continue;
@@ -87,22 +115,35 @@ pub fn parse_rates(source: &Source, file: FileId) -> (RateTable, Vec<Diagnostic>
         let rate_start = start + name.len() + 1 + (rate.len() - rate.trim_start().len());
         let rate_span = Span::new(rate_start, rate_start + rate_text.len());
         if name_trimmed.is_empty() {
-            diagnostics.push(Diagnostic::new("F903", file, line_span, "empty motion name").with_label("no motion before the TAB"));
+            diagnostics.push(
+                Diagnostic::new("F903", file, line_span, "empty motion name")
+                    .with_label("no motion before the TAB"),
+            );
             continue;
         }
         let rate = match rate_text.parse::<f64>() {
             Ok(r) if (0.0..=1.0).contains(&r) => r,
             Ok(_) => {
                 diagnostics.push(
-                    Diagnostic::new("F902", file, rate_span, format!("rate `{rate_text}` is not in [0, 1]"))
-                        .with_label("a success rate is a probability"),
+                    Diagnostic::new(
+                        "F902",
+                        file,
+                        rate_span,
+                        format!("rate `{rate_text}` is not in [0, 1]"),
+                    )
+                    .with_label("a success rate is a probability"),
                 );
                 continue;
             }
             Err(_) => {
                 diagnostics.push(
-                    Diagnostic::new("F902", file, rate_span, format!("rate `{rate_text}` is not a number"))
-                        .with_label("expected a number such as 0.85"),
+                    Diagnostic::new(
+                        "F902",
+                        file,
+                        rate_span,
+                        format!("rate `{rate_text}` is not a number"),
+                    )
+                    .with_label("expected a number such as 0.85"),
                 );
                 continue;
             }
@@ -110,15 +151,27 @@ pub fn parse_rates(source: &Source, file: FileId) -> (RateTable, Vec<Diagnostic>
         if let Some(&first) = table.index.get(name_trimmed) {
             let first = &table.entries[first];
             diagnostics.push(
-                Diagnostic::new("F904", file, name_span, format!("motion `{name_trimmed}` listed twice"))
-                    .with_label("listed again")
-                    .with_secondary(file, first.line_span, "first listed here")
-                    .with_help("keep one line per motion"),
+                Diagnostic::new(
+                    "F904",
+                    file,
+                    name_span,
+                    format!("motion `{name_trimmed}` listed twice"),
+                )
+                .with_label("listed again")
+                .with_secondary(file, first.line_span, "first listed here")
+                .with_help("keep one line per motion"),
             );
             continue;
         }
-        table.index.insert(name_trimmed.to_string(), table.entries.len());
-        table.entries.push(RateEntry { motion: name_trimmed.to_string(), rate, name_span, line_span });
+        table
+            .index
+            .insert(name_trimmed.to_string(), table.entries.len());
+        table.entries.push(RateEntry {
+            motion: name_trimmed.to_string(),
+            rate,
+            name_span,
+            line_span,
+        });
     }
     (table, diagnostics)
 }
@@ -149,31 +202,85 @@ impl MotionReport {
         let mut counts: FxHashMap<String, usize> = FxHashMap::default();
         for unit in &network.units {
             let label = network.symbols.resolve(unit.motion.label);
-            let name = if unit.motion.composite { format!("{label}*") } else { label.to_string() };
+            let name = if unit.motion.composite {
+                format!("{label}*")
+            } else {
+                label.to_string()
+            };
             *counts.entry(name).or_default() += 1;
         }
-        let mut motions: Vec<MotionUse> =
-            counts.into_iter().map(|(motion, units)| MotionUse { rate: rates.rate(&motion), motion, units }).collect();
+        let mut motions: Vec<MotionUse> = counts
+            .into_iter()
+            .map(|(motion, units)| MotionUse {
+                rate: rates.rate(&motion),
+                motion,
+                units,
+            })
+            .collect();
         motions.sort_by(|a, b| b.units.cmp(&a.units).then_with(|| a.motion.cmp(&b.motion)));
-        let missing = motions.iter().filter(|m| m.rate.is_none()).map(|m| m.motion.clone()).collect();
-        let used: rustc_hash::FxHashSet<&str> =
-            motions.iter().flat_map(|m| [m.motion.as_str(), m.motion.strip_suffix('*').unwrap_or(&m.motion)]).collect();
-        let unused = rates.entries.iter().filter(|e| !used.contains(e.motion.as_str())).map(|e| e.motion.clone()).collect();
-        MotionReport { motions, missing, unused }
+        let missing = motions
+            .iter()
+            .filter(|m| m.rate.is_none())
+            .map(|m| m.motion.clone())
+            .collect();
+        let used: rustc_hash::FxHashSet<&str> = motions
+            .iter()
+            .flat_map(|m| {
+                [
+                    m.motion.as_str(),
+                    m.motion.strip_suffix('*').unwrap_or(&m.motion),
+                ]
+            })
+            .collect();
+        let unused = rates
+            .entries
+            .iter()
+            .filter(|e| !used.contains(e.motion.as_str()))
+            .map(|e| e.motion.clone())
+            .collect();
+        MotionReport {
+            motions,
+            missing,
+            unused,
+        }
     }
 
     pub fn to_text(&self) -> String {
         use std::fmt::Write;
         let mut out = String::new();
-        let width = self.motions.iter().map(|m| m.motion.chars().count()).max().unwrap_or(6).max(6);
+        let width = self
+            .motions
+            .iter()
+            .map(|m| m.motion.chars().count())
+            .max()
+            .unwrap_or(6)
+            .max(6);
         let _ = writeln!(out, "{:<width$}  {:>6}  {:>5}", "motion", "rate", "units");
         for m in &self.motions {
-            let rate = m.rate.map_or_else(|| "-".to_string(), |r| format!("{r:.2}"));
+            let rate = m
+                .rate
+                .map_or_else(|| "-".to_string(), |r| format!("{r:.2}"));
             let _ = writeln!(out, "{:<width$}  {:>6}  {:>5}", m.motion, rate, m.units);
         }
-        let list = |names: &[String]| if names.is_empty() { "none".to_string() } else { names.join(", ") };
-        let _ = writeln!(out, "\nused without a rate ({}): {}", self.missing.len(), list(&self.missing));
-        let _ = writeln!(out, "rated but never used ({}): {}", self.unused.len(), list(&self.unused));
+        let list = |names: &[String]| {
+            if names.is_empty() {
+                "none".to_string()
+            } else {
+                names.join(", ")
+            }
+        };
+        let _ = writeln!(
+            out,
+            "\nused without a rate ({}): {}",
+            self.missing.len(),
+            list(&self.missing)
+        );
+        let _ = writeln!(
+            out,
+            "rated but never used ({}): {}",
+            self.unused.len(),
+            list(&self.unused)
+        );
         out
     }
 }

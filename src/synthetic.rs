@@ -40,7 +40,13 @@ impl SyntheticOptions {
     /// `units` units from `seed`, with the default fractions (30% duplicates, 3% `<Assumed>`)
     /// and LF line ends.
     pub fn new(units: usize, seed: u64) -> SyntheticOptions {
-        SyntheticOptions { units, seed, duplicate_fraction: 0.3, assumed_fraction: 0.03, crlf: false }
+        SyntheticOptions {
+            units,
+            seed,
+            duplicate_fraction: 0.3,
+            assumed_fraction: 0.03,
+            crlf: false,
+        }
     }
 }
 
@@ -75,94 +81,479 @@ pub fn generate_with(options: &SyntheticOptions) -> String {
 
 /// Ingredients that can be cut: vegetables, fruit, herbs, meat, fish, cheese, bread, nuts.
 const SOLIDS: &[&str] = &[
-    "apple", "apricot", "artichoke", "asparagus", "avocado", "banana", "basil", "beet", "bell pepper",
-    "red bell pepper", "green bell pepper", "yellow bell pepper", "blackberry", "blueberry", "bok choy",
-    "broccoli", "brussels sprout", "butternut squash", "cabbage", "red cabbage", "cantaloupe", "carrot",
-    "cauliflower", "celery", "celery root", "chard", "cherry", "cherry tomato", "chili pepper", "chive",
-    "cilantro", "coconut", "collard greens", "corn", "cucumber", "date", "dill", "eggplant", "endive",
-    "fennel", "fig", "garlic", "ginger", "grape", "grapefruit", "green bean", "green onion", "habanero",
-    "jalapeno", "kale", "kiwi", "leek", "lemon", "lemongrass", "lettuce", "romaine lettuce",
-    "iceberg lettuce", "lime", "mango", "melon", "mint", "mushroom", "shiitake mushroom",
-    "portobello mushroom", "nectarine", "okra", "olive", "onion", "red onion", "white onion",
-    "yellow onion", "orange", "papaya", "parsley", "parsnip", "peach", "pear", "pineapple", "plantain",
-    "plum", "pomegranate", "potato", "sweet potato", "red potato", "pumpkin", "radish", "raspberry",
-    "rhubarb", "rosemary", "sage", "scallion", "shallot", "spinach", "strawberry", "thyme", "tomato",
-    "roma tomato", "turnip", "watermelon", "zucchini", "yam", "beef", "ground beef", "steak", "pork chop",
-    "pork belly", "pork loin", "bacon", "sausage", "chorizo", "pepperoni", "salami", "ham",
-    "turkey breast", "chicken breast", "chicken thigh", "chicken wing", "whole chicken", "lamb chop",
-    "duck breast", "salmon fillet", "tuna steak", "cod fillet", "tilapia", "shrimp", "prawn", "scallop",
-    "crab meat", "lobster tail", "squid", "tofu", "tempeh", "paneer", "mozzarella", "cheddar cheese",
-    "parmesan cheese", "feta cheese", "goat cheese", "swiss cheese", "provolone", "gouda", "brie",
-    "halloumi", "butter", "bread", "baguette", "bread roll", "tortilla", "pita bread", "naan", "croissant",
-    "bagel", "egg", "boiled egg", "dark chocolate", "white chocolate", "milk chocolate", "pickle",
-    "walnut", "almond", "pecan", "hazelnut", "cashew", "pistachio", "peanut", "macadamia nut",
-    "chestnut", "pine nut", "tamarind", "jackfruit", "persimmon", "quince", "kohlrabi", "arugula",
-    "watercress", "bean sprout", "snow pea", "sugar snap pea", "water chestnut", "bamboo shoot",
+    "apple",
+    "apricot",
+    "artichoke",
+    "asparagus",
+    "avocado",
+    "banana",
+    "basil",
+    "beet",
+    "bell pepper",
+    "red bell pepper",
+    "green bell pepper",
+    "yellow bell pepper",
+    "blackberry",
+    "blueberry",
+    "bok choy",
+    "broccoli",
+    "brussels sprout",
+    "butternut squash",
+    "cabbage",
+    "red cabbage",
+    "cantaloupe",
+    "carrot",
+    "cauliflower",
+    "celery",
+    "celery root",
+    "chard",
+    "cherry",
+    "cherry tomato",
+    "chili pepper",
+    "chive",
+    "cilantro",
+    "coconut",
+    "collard greens",
+    "corn",
+    "cucumber",
+    "date",
+    "dill",
+    "eggplant",
+    "endive",
+    "fennel",
+    "fig",
+    "garlic",
+    "ginger",
+    "grape",
+    "grapefruit",
+    "green bean",
+    "green onion",
+    "habanero",
+    "jalapeno",
+    "kale",
+    "kiwi",
+    "leek",
+    "lemon",
+    "lemongrass",
+    "lettuce",
+    "romaine lettuce",
+    "iceberg lettuce",
+    "lime",
+    "mango",
+    "melon",
+    "mint",
+    "mushroom",
+    "shiitake mushroom",
+    "portobello mushroom",
+    "nectarine",
+    "okra",
+    "olive",
+    "onion",
+    "red onion",
+    "white onion",
+    "yellow onion",
+    "orange",
+    "papaya",
+    "parsley",
+    "parsnip",
+    "peach",
+    "pear",
+    "pineapple",
+    "plantain",
+    "plum",
+    "pomegranate",
+    "potato",
+    "sweet potato",
+    "red potato",
+    "pumpkin",
+    "radish",
+    "raspberry",
+    "rhubarb",
+    "rosemary",
+    "sage",
+    "scallion",
+    "shallot",
+    "spinach",
+    "strawberry",
+    "thyme",
+    "tomato",
+    "roma tomato",
+    "turnip",
+    "watermelon",
+    "zucchini",
+    "yam",
+    "beef",
+    "ground beef",
+    "steak",
+    "pork chop",
+    "pork belly",
+    "pork loin",
+    "bacon",
+    "sausage",
+    "chorizo",
+    "pepperoni",
+    "salami",
+    "ham",
+    "turkey breast",
+    "chicken breast",
+    "chicken thigh",
+    "chicken wing",
+    "whole chicken",
+    "lamb chop",
+    "duck breast",
+    "salmon fillet",
+    "tuna steak",
+    "cod fillet",
+    "tilapia",
+    "shrimp",
+    "prawn",
+    "scallop",
+    "crab meat",
+    "lobster tail",
+    "squid",
+    "tofu",
+    "tempeh",
+    "paneer",
+    "mozzarella",
+    "cheddar cheese",
+    "parmesan cheese",
+    "feta cheese",
+    "goat cheese",
+    "swiss cheese",
+    "provolone",
+    "gouda",
+    "brie",
+    "halloumi",
+    "butter",
+    "bread",
+    "baguette",
+    "bread roll",
+    "tortilla",
+    "pita bread",
+    "naan",
+    "croissant",
+    "bagel",
+    "egg",
+    "boiled egg",
+    "dark chocolate",
+    "white chocolate",
+    "milk chocolate",
+    "pickle",
+    "walnut",
+    "almond",
+    "pecan",
+    "hazelnut",
+    "cashew",
+    "pistachio",
+    "peanut",
+    "macadamia nut",
+    "chestnut",
+    "pine nut",
+    "tamarind",
+    "jackfruit",
+    "persimmon",
+    "quince",
+    "kohlrabi",
+    "arugula",
+    "watercress",
+    "bean sprout",
+    "snow pea",
+    "sugar snap pea",
+    "water chestnut",
+    "bamboo shoot",
 ];
 
 /// Ingredients that are poured.
 const LIQUIDS: &[&str] = &[
-    "water", "milk", "whole milk", "skim milk", "buttermilk", "heavy cream", "sour cream",
-    "half and half", "coconut milk", "almond milk", "soy milk", "oat milk", "olive oil", "vegetable oil",
-    "canola oil", "sesame oil", "coconut oil", "peanut oil", "sunflower oil", "balsamic vinegar",
-    "red wine vinegar", "apple cider vinegar", "rice vinegar", "white vinegar", "soy sauce",
-    "fish sauce", "oyster sauce", "worcestershire sauce", "hot sauce", "sriracha", "ketchup", "mustard",
-    "mayonnaise", "honey", "maple syrup", "corn syrup", "molasses", "lemon juice", "lime juice",
-    "orange juice", "apple juice", "tomato juice", "vanilla extract", "almond extract", "chicken broth",
-    "beef broth", "vegetable broth", "fish stock", "red wine", "white wine", "beer", "rum", "brandy",
-    "espresso", "coffee", "tea", "yogurt", "greek yogurt", "tomato sauce", "tomato paste", "pesto",
-    "salsa", "tahini", "peanut butter", "barbecue sauce", "teriyaki sauce", "cream cheese",
-    "melted butter", "egg white", "egg yolk", "condensed milk", "evaporated milk", "mirin", "sake",
+    "water",
+    "milk",
+    "whole milk",
+    "skim milk",
+    "buttermilk",
+    "heavy cream",
+    "sour cream",
+    "half and half",
+    "coconut milk",
+    "almond milk",
+    "soy milk",
+    "oat milk",
+    "olive oil",
+    "vegetable oil",
+    "canola oil",
+    "sesame oil",
+    "coconut oil",
+    "peanut oil",
+    "sunflower oil",
+    "balsamic vinegar",
+    "red wine vinegar",
+    "apple cider vinegar",
+    "rice vinegar",
+    "white vinegar",
+    "soy sauce",
+    "fish sauce",
+    "oyster sauce",
+    "worcestershire sauce",
+    "hot sauce",
+    "sriracha",
+    "ketchup",
+    "mustard",
+    "mayonnaise",
+    "honey",
+    "maple syrup",
+    "corn syrup",
+    "molasses",
+    "lemon juice",
+    "lime juice",
+    "orange juice",
+    "apple juice",
+    "tomato juice",
+    "vanilla extract",
+    "almond extract",
+    "chicken broth",
+    "beef broth",
+    "vegetable broth",
+    "fish stock",
+    "red wine",
+    "white wine",
+    "beer",
+    "rum",
+    "brandy",
+    "espresso",
+    "coffee",
+    "tea",
+    "yogurt",
+    "greek yogurt",
+    "tomato sauce",
+    "tomato paste",
+    "pesto",
+    "salsa",
+    "tahini",
+    "peanut butter",
+    "barbecue sauce",
+    "teriyaki sauce",
+    "cream cheese",
+    "melted butter",
+    "egg white",
+    "egg yolk",
+    "condensed milk",
+    "evaporated milk",
+    "mirin",
+    "sake",
 ];
 
 /// Ingredients that are sprinkled or scooped: salt, spices, flour, grains, pasta.
 const POWDERS: &[&str] = &[
-    "salt", "sea salt", "kosher salt", "black pepper", "white pepper", "sugar", "brown sugar",
-    "powdered sugar", "flour", "all-purpose flour", "bread flour", "whole wheat flour", "cornstarch",
-    "cornmeal", "baking soda", "baking powder", "yeast", "cocoa powder", "cinnamon", "nutmeg", "paprika",
-    "smoked paprika", "cumin", "coriander", "turmeric", "curry powder", "chili powder", "cayenne pepper",
-    "garlic powder", "onion powder", "oregano", "dried basil", "dried thyme", "bay leaf", "cardamom",
-    "clove", "allspice", "ground ginger", "garam masala", "five spice powder", "italian seasoning",
-    "red pepper flakes", "sesame seeds", "poppy seeds", "chia seeds", "flax seeds", "rolled oats",
-    "rice", "white rice", "brown rice", "basmati rice", "jasmine rice", "quinoa", "couscous", "bulgur",
-    "lentils", "chickpeas", "black beans", "kidney beans", "pasta", "spaghetti", "penne", "macaroni",
-    "fusilli", "lasagna noodles", "egg noodles", "rice noodles", "breadcrumbs", "panko",
-    "shredded cheese", "grated parmesan", "raisins", "dried cranberries", "chocolate chips",
-    "coconut flakes", "sprinkles", "gelatin", "matcha powder", "instant coffee", "granola",
+    "salt",
+    "sea salt",
+    "kosher salt",
+    "black pepper",
+    "white pepper",
+    "sugar",
+    "brown sugar",
+    "powdered sugar",
+    "flour",
+    "all-purpose flour",
+    "bread flour",
+    "whole wheat flour",
+    "cornstarch",
+    "cornmeal",
+    "baking soda",
+    "baking powder",
+    "yeast",
+    "cocoa powder",
+    "cinnamon",
+    "nutmeg",
+    "paprika",
+    "smoked paprika",
+    "cumin",
+    "coriander",
+    "turmeric",
+    "curry powder",
+    "chili powder",
+    "cayenne pepper",
+    "garlic powder",
+    "onion powder",
+    "oregano",
+    "dried basil",
+    "dried thyme",
+    "bay leaf",
+    "cardamom",
+    "clove",
+    "allspice",
+    "ground ginger",
+    "garam masala",
+    "five spice powder",
+    "italian seasoning",
+    "red pepper flakes",
+    "sesame seeds",
+    "poppy seeds",
+    "chia seeds",
+    "flax seeds",
+    "rolled oats",
+    "rice",
+    "white rice",
+    "brown rice",
+    "basmati rice",
+    "jasmine rice",
+    "quinoa",
+    "couscous",
+    "bulgur",
+    "lentils",
+    "chickpeas",
+    "black beans",
+    "kidney beans",
+    "pasta",
+    "spaghetti",
+    "penne",
+    "macaroni",
+    "fusilli",
+    "lasagna noodles",
+    "egg noodles",
+    "rice noodles",
+    "breadcrumbs",
+    "panko",
+    "shredded cheese",
+    "grated parmesan",
+    "raisins",
+    "dried cranberries",
+    "chocolate chips",
+    "coconut flakes",
+    "sprinkles",
+    "gelatin",
+    "matcha powder",
+    "instant coffee",
+    "granola",
 ];
 
 /// Labels of what mixing makes.
 const MIXTURES: &[&str] = &[
-    "mixture", "batter", "dough", "cake batter", "pancake batter", "cookie dough", "pizza dough",
-    "bread dough", "dressing", "salad dressing", "vinaigrette", "marinade", "glaze", "frosting", "icing",
-    "filling", "stuffing", "paste", "spice rub", "puree", "soup", "stew", "curry", "chili", "stir fry",
-    "salad", "fruit salad", "egg mixture", "smoothie", "custard", "meringue", "whipped cream",
-    "guacamole", "hummus", "dip", "gravy", "risotto", "porridge", "casserole", "sauce", "cream sauce",
-    "cheese sauce", "crumble topping", "slaw",
+    "mixture",
+    "batter",
+    "dough",
+    "cake batter",
+    "pancake batter",
+    "cookie dough",
+    "pizza dough",
+    "bread dough",
+    "dressing",
+    "salad dressing",
+    "vinaigrette",
+    "marinade",
+    "glaze",
+    "frosting",
+    "icing",
+    "filling",
+    "stuffing",
+    "paste",
+    "spice rub",
+    "puree",
+    "soup",
+    "stew",
+    "curry",
+    "chili",
+    "stir fry",
+    "salad",
+    "fruit salad",
+    "egg mixture",
+    "smoothie",
+    "custard",
+    "meringue",
+    "whipped cream",
+    "guacamole",
+    "hummus",
+    "dip",
+    "gravy",
+    "risotto",
+    "porridge",
+    "casserole",
+    "sauce",
+    "cream sauce",
+    "cheese sauce",
+    "crumble topping",
+    "slaw",
 ];
 
 const BOARDS: &[&str] = &["cutting board", "chopping board", "wooden board"];
 const BOWLS: &[&str] = &[
-    "mixing bowl", "bowl", "small bowl", "large bowl", "glass bowl", "salad bowl", "measuring cup",
-    "jar", "pitcher", "blender", "food processor", "cup",
+    "mixing bowl",
+    "bowl",
+    "small bowl",
+    "large bowl",
+    "glass bowl",
+    "salad bowl",
+    "measuring cup",
+    "jar",
+    "pitcher",
+    "blender",
+    "food processor",
+    "cup",
 ];
-const STOVE_VESSELS: &[&str] = &["pot", "stock pot", "saucepan", "frying pan", "skillet", "wok", "griddle", "dutch oven"];
+const STOVE_VESSELS: &[&str] = &[
+    "pot",
+    "stock pot",
+    "saucepan",
+    "frying pan",
+    "skillet",
+    "wok",
+    "griddle",
+    "dutch oven",
+];
 const OVEN_VESSELS: &[&str] = &[
-    "baking sheet", "baking tray", "baking dish", "casserole dish", "loaf pan", "muffin tin", "cake pan",
-    "pie dish", "roasting pan",
+    "baking sheet",
+    "baking tray",
+    "baking dish",
+    "casserole dish",
+    "loaf pan",
+    "muffin tin",
+    "cake pan",
+    "pie dish",
+    "roasting pan",
 ];
-const SERVING: &[&str] = &["plate", "dinner plate", "serving plate", "platter", "mug", "glass", "ramekin", "container"];
+const SERVING: &[&str] = &[
+    "plate",
+    "dinner plate",
+    "serving plate",
+    "platter",
+    "mug",
+    "glass",
+    "ramekin",
+    "container",
+];
 /// Containers whose contents lie on them (`on [plate]`) rather than in them.
 const FLAT: &[&str] = &[
-    "cutting board", "chopping board", "wooden board", "griddle", "baking sheet", "baking tray", "plate",
-    "dinner plate", "serving plate", "platter",
+    "cutting board",
+    "chopping board",
+    "wooden board",
+    "griddle",
+    "baking sheet",
+    "baking tray",
+    "plate",
+    "dinner plate",
+    "serving plate",
+    "platter",
 ];
 const STOVES: &[&str] = &["stove", "gas stove", "electric stove"];
 const OVEN: &str = "oven";
-const STORAGE: &[&str] = &["refrigerator", "pantry", "cupboard", "freezer", "fruit basket", "spice rack"];
+/// Every storage place `new_session` uses (the vocabulary test checks them).
+#[cfg(test)]
+const STORAGE: &[&str] = &["refrigerator", "pantry", "cupboard", "freezer", "counter"];
 
-const CUT_KNIVES: &[&str] = &["knife", "chef's knife", "paring knife", "cleaver", "bread knife"];
-const MIX_TOOLS: &[&str] = &["whisk", "spoon", "wooden spoon", "spatula", "rubber spatula", "fork", "hand mixer"];
+const CUT_KNIVES: &[&str] = &[
+    "knife",
+    "chef's knife",
+    "paring knife",
+    "cleaver",
+    "bread knife",
+];
+const MIX_TOOLS: &[&str] = &[
+    "whisk",
+    "spoon",
+    "wooden spoon",
+    "spatula",
+    "rubber spatula",
+    "fork",
+    "hand mixer",
+];
 const COOK_TOOLS: &[&str] = &["spatula", "wooden spoon", "tongs", "slotted spoon", "ladle"];
 
 /// Cutting motions, the state each leaves, and the utensils that do it.
@@ -173,15 +564,25 @@ const CUTS: &[(&str, &str, &[&str])] = &[
     ("mince", "minced", CUT_KNIVES),
     ("cut", "cut", CUT_KNIVES),
     ("halve", "halved", CUT_KNIVES),
-    ("julienne", "julienned", &["knife", "chef's knife", "mandoline"]),
+    (
+        "julienne",
+        "julienned",
+        &["knife", "chef's knife", "mandoline"],
+    ),
     ("peel", "peeled", &["peeler", "paring knife"]),
     ("grate", "grated", &["grater", "zester"]),
     ("shred", "shredded", &["grater", "mandoline"]),
-    ("crush", "crushed", &["garlic press", "knife", "rolling pin"]),
+    (
+        "crush",
+        "crushed",
+        &["garlic press", "knife", "rolling pin"],
+    ),
     ("mash", "mashed", &["masher", "fork"]),
 ];
 /// States a solid can be cut from.
-const CUTTABLE: &[&str] = &["whole", "fresh", "raw", "peeled", "washed", "halved", "sliced", "unpeeled"];
+const CUTTABLE: &[&str] = &[
+    "whole", "fresh", "raw", "peeled", "washed", "halved", "sliced", "unpeeled",
+];
 /// Mixing motions and the state of what they make.
 const MIXES: &[(&str, &str)] = &[
     ("mix", "mixed"),
@@ -205,14 +606,34 @@ const STOVE_COOKS: &[(&str, &str)] = &[
     ("melt", "melted"),
     ("grill", "grilled"),
 ];
-const OVEN_COOKS: &[(&str, &str)] = &[("bake", "baked"), ("roast", "roasted"), ("toast", "toasted"), ("brown", "browned")];
-const PLACE_SOLID: &[&str] = &["pick-and-place", "pick-and-place", "pick-and-place", "place", "insert", "transfer"];
+const OVEN_COOKS: &[(&str, &str)] = &[
+    ("bake", "baked"),
+    ("roast", "roasted"),
+    ("toast", "toasted"),
+    ("brown", "browned"),
+];
+const PLACE_SOLID: &[&str] = &[
+    "pick-and-place",
+    "pick-and-place",
+    "pick-and-place",
+    "place",
+    "insert",
+    "transfer",
+];
 const PLACE_LIQUID: &[&str] = &["pour", "pour", "pour", "drizzle", "squeeze"];
 const PLACE_POWDER: &[&str] = &["sprinkle", "sprinkle", "add", "sift", "scoop"];
-const MOVE_ITEM: &[&str] = &["pick-and-place", "pick-and-place", "transfer", "scoop", "move"];
+const MOVE_ITEM: &[&str] = &[
+    "pick-and-place",
+    "pick-and-place",
+    "transfer",
+    "scoop",
+    "move",
+];
 const POUR_OUT: &[&str] = &["pour", "pour", "dump", "scrape"];
 
-const SOLID_STATES: &[&str] = &["whole", "whole", "fresh", "raw", "unpeeled", "washed", "frozen", "cold"];
+const SOLID_STATES: &[&str] = &[
+    "whole", "whole", "fresh", "raw", "unpeeled", "washed", "frozen", "cold",
+];
 const LIQUID_STATES: &[&str] = &["liquid", "liquid", "cold", "chilled", "room temperature"];
 const POWDER_STATES: &[&str] = &["ground", "granulated", "dry", "dry", "powdered"];
 
@@ -374,7 +795,15 @@ impl Generator<'_> {
     fn new_session(&mut self) -> Session {
         let rng = &mut self.rng;
         let mut containers = Vec::new();
-        let mut add = |label, role| containers.push(Container { label, role, contents: Vec::new(), at_heat: false, hot: false });
+        let mut add = |label, role| {
+            containers.push(Container {
+                label,
+                role,
+                contents: Vec::new(),
+                at_heat: false,
+                hot: false,
+            })
+        };
         add(rng.pick(BOARDS), Role::Board);
         let first_bowl = rng.pick(BOWLS);
         add(first_bowl, Role::Bowl);
@@ -405,17 +834,30 @@ impl Generator<'_> {
             let state = rng.pick(states);
             let storage = match (kind, state) {
                 (_, "frozen") => "freezer",
-                (Kind::Powder, _) => rng.pick(&["pantry", "cupboard", "spice rack"]),
+                (_, "cold" | "chilled") => "refrigerator",
+                (Kind::Powder, _) => rng.pick(&["pantry", "cupboard"]),
                 (Kind::Liquid, _) => rng.pick(&["refrigerator", "pantry", "cupboard"]),
-                _ => rng.pick(&STORAGE[..5]),
+                _ => rng.pick(&["refrigerator", "refrigerator", "pantry", "counter"]),
             };
-            items.push(Item { label, kind, state, place: Place::Storage(storage), ingredients: Vec::new() });
+            items.push(Item {
+                label,
+                kind,
+                state,
+                place: Place::Storage(storage),
+                ingredients: Vec::new(),
+            });
         }
         Session {
             items,
             containers,
-            stove: Appliance { label: rng.pick(STOVES), on: false },
-            oven: Appliance { label: OVEN, on: false },
+            stove: Appliance {
+                label: rng.pick(STOVES),
+                on: false,
+            },
+            oven: Appliance {
+                label: OVEN,
+                on: false,
+            },
             mixtures_used: Vec::new(),
             clock: rng.below(30),
             units_left: rng.range(8, 30),
@@ -442,7 +884,10 @@ impl Generator<'_> {
         }
         for (c, container) in s.containers.iter().enumerate() {
             let n = container.contents.len();
-            let mixable = matches!(container.role, Role::Bowl | Role::StoveVessel | Role::OvenVessel);
+            let mixable = matches!(
+                container.role,
+                Role::Bowl | Role::StoveVessel | Role::OvenVessel
+            );
             if mixable && (2..=3).contains(&n) && s.mixtures_used.len() < MIXTURES.len() {
                 candidates.push((4, Action::Mix(c)));
             }
@@ -460,7 +905,10 @@ impl Generator<'_> {
                     if n > 0 {
                         candidates.push((4, Action::Cook(c)));
                     }
-                    candidates.push((if container.hot { 3 } else { 1 }, Action::Switch { oven, vessel: c }));
+                    candidates.push((
+                        if container.hot { 3 } else { 1 },
+                        Action::Switch { oven, vessel: c },
+                    ));
                 } else {
                     candidates.push((4, Action::Switch { oven, vessel: c }));
                     if container.hot {
@@ -485,12 +933,12 @@ impl Generator<'_> {
 
     fn perform(&mut self, s: &mut Session, action: Action) {
         match action {
-            Action::FromStorage(i) => self.from_storage(s, i),
+            Action::FromStorage(i) => self.take_from_storage(s, i),
             Action::MoveItem(i) => self.move_item(s, i),
             Action::Cut(i) => self.cut(s, i),
             Action::Mix(c) => self.mix(s, c),
             Action::PourOut(c) => self.pour_out(s, c),
-            Action::ToHeat(c) => self.to_heat(s, c),
+            Action::ToHeat(c) => self.put_on_heat(s, c),
             Action::Switch { oven, vessel } => self.switch(s, oven, vessel),
             Action::Cook(c) => self.cook(s, c),
             Action::RemoveFromHeat(c) => self.remove_from_heat(s, c),
@@ -507,14 +955,25 @@ impl Generator<'_> {
         self.rng.pick(&choices)
     }
 
-    fn from_storage(&mut self, s: &mut Session, i: usize) {
+    fn take_from_storage(&mut self, s: &mut Session, i: usize) {
         let kind = s.items[i].kind;
         let (target, motion) = if kind == Kind::Solid {
-            let roles: &[Role] = if self.rng.chance(0.65) { &[Role::Board] } else { &[Role::Bowl, Role::StoveVessel, Role::OvenVessel] };
+            let roles: &[Role] = if self.rng.chance(0.65) {
+                &[Role::Board]
+            } else {
+                &[Role::Bowl, Role::StoveVessel, Role::OvenVessel]
+            };
             (self.target(s, roles, None), self.rng.pick(PLACE_SOLID))
         } else {
-            let list = if kind == Kind::Liquid { PLACE_LIQUID } else { PLACE_POWDER };
-            (self.target(s, &[Role::Bowl, Role::StoveVessel, Role::OvenVessel], None), self.rng.pick(list))
+            let list = if kind == Kind::Liquid {
+                PLACE_LIQUID
+            } else {
+                PLACE_POWDER
+            };
+            (
+                self.target(s, &[Role::Bowl, Role::StoveVessel, Role::OvenVessel], None),
+                self.rng.pick(list),
+            )
         };
         self.write_item(s, i, 1);
         self.write_container(s, target, 0);
@@ -525,11 +984,18 @@ impl Generator<'_> {
     }
 
     fn move_item(&mut self, s: &mut Session, i: usize) {
-        let Place::In(from) = s.items[i].place else { unreachable!("only items in a container move") };
+        let Place::In(from) = s.items[i].place else {
+            unreachable!("only items in a container move")
+        };
         let roles: &[Role] = if s.containers[from].role == Role::Board {
             &[Role::Bowl, Role::StoveVessel, Role::OvenVessel]
         } else {
-            &[Role::Bowl, Role::StoveVessel, Role::OvenVessel, Role::Serving]
+            &[
+                Role::Bowl,
+                Role::StoveVessel,
+                Role::OvenVessel,
+                Role::Serving,
+            ]
         };
         let target = self.target(s, roles, Some(from));
         let motion = self.rng.pick(MOVE_ITEM);
@@ -546,11 +1012,17 @@ impl Generator<'_> {
     fn cut(&mut self, s: &mut Session, i: usize) {
         let state = s.items[i].state;
         let choices: Vec<usize> = (0..CUTS.len())
-            .filter(|&k| CUTS[k].1 != state && (CUTS[k].0 != "peel" || matches!(state, "whole" | "raw" | "fresh" | "unpeeled" | "washed")))
+            .filter(|&k| {
+                CUTS[k].1 != state
+                    && (CUTS[k].0 != "peel"
+                        || matches!(state, "whole" | "raw" | "fresh" | "unpeeled" | "washed"))
+            })
             .collect();
         let (motion, result, tools) = CUTS[self.rng.pick(&choices)];
         let tool = self.rng.pick(tools);
-        let Place::In(board) = s.items[i].place else { unreachable!("only items on a board are cut") };
+        let Place::In(board) = s.items[i].place else {
+            unreachable!("only items on a board are cut")
+        };
         let with_board = self.rng.chance(0.4);
         self.write_utensil(tool);
         self.write_item(s, i, 0);
@@ -589,7 +1061,13 @@ impl Generator<'_> {
         }
         s.containers[c].contents.clear();
         let mixture = s.items.len();
-        s.items.push(Item { label, kind: Kind::Mixture, state: result, place: Place::Storage(""), ingredients });
+        s.items.push(Item {
+            label,
+            kind: Kind::Mixture,
+            state: result,
+            place: Place::Storage(""),
+            ingredients,
+        });
         put_into(s, mixture, c);
         self.write_item(s, mixture, 0);
         self.write_container(s, c, 0);
@@ -600,10 +1078,19 @@ impl Generator<'_> {
         let roles: &[Role] = if s.containers[from].role == Role::Board {
             &[Role::Bowl, Role::StoveVessel, Role::OvenVessel]
         } else {
-            &[Role::Bowl, Role::StoveVessel, Role::OvenVessel, Role::Serving]
+            &[
+                Role::Bowl,
+                Role::StoveVessel,
+                Role::OvenVessel,
+                Role::Serving,
+            ]
         };
         let target = self.target(s, roles, Some(from));
-        let motion = if s.containers[from].role == Role::Board { "scrape" } else { self.rng.pick(&POUR_OUT[..3]) };
+        let motion = if s.containers[from].role == Role::Board {
+            "scrape"
+        } else {
+            self.rng.pick(&POUR_OUT[..3])
+        };
         self.write_container(s, from, 1);
         self.write_item(s, item, 1);
         self.write_container(s, target, 0);
@@ -614,9 +1101,13 @@ impl Generator<'_> {
         self.write_container(s, from, 1);
     }
 
-    fn to_heat(&mut self, s: &mut Session, c: usize) {
+    fn put_on_heat(&mut self, s: &mut Session, c: usize) {
         let oven = s.containers[c].role == Role::OvenVessel;
-        let motion = if oven { self.rng.pick(&["put inside", "pick-and-place", "place"]) } else { self.rng.pick(&["pick-and-place", "place"]) };
+        let motion = if oven {
+            self.rng.pick(&["put inside", "pick-and-place", "place"])
+        } else {
+            self.rng.pick(&["pick-and-place", "place"])
+        };
         self.write_container(s, c, 1);
         self.write_appliance(if oven { &s.oven } else { &s.stove }, 0);
         self.motion(s, motion);
@@ -641,12 +1132,20 @@ impl Generator<'_> {
     fn cook(&mut self, s: &mut Session, c: usize) {
         let oven = s.containers[c].role == Role::OvenVessel;
         let (motion, result) = self.rng.pick(if oven { OVEN_COOKS } else { STOVE_COOKS });
-        let mut parts: Vec<usize> = s.containers[c].contents.iter().copied().filter(|&p| s.items[p].state != result).collect();
+        let mut parts: Vec<usize> = s.containers[c]
+            .contents
+            .iter()
+            .copied()
+            .filter(|&p| s.items[p].state != result)
+            .collect();
         if parts.is_empty() {
             // Everything in it is already in that state: a different motion is always possible,
             // since the lists have more than one entry.
             let list = if oven { OVEN_COOKS } else { STOVE_COOKS };
-            let (motion, result) = *list.iter().find(|(_, r)| *r != result).expect("two cook motions");
+            let (motion, result) = *list
+                .iter()
+                .find(|(_, r)| *r != result)
+                .expect("two cook motions");
             return self.cook_parts(s, c, motion, result, s.containers[c].contents.clone());
         }
         if parts.len() > 2 {
@@ -657,7 +1156,14 @@ impl Generator<'_> {
         self.cook_parts(s, c, motion, result, parts);
     }
 
-    fn cook_parts(&mut self, s: &mut Session, c: usize, motion: &'static str, result: &'static str, mut parts: Vec<usize>) {
+    fn cook_parts(
+        &mut self,
+        s: &mut Session,
+        c: usize,
+        motion: &'static str,
+        result: &'static str,
+        mut parts: Vec<usize>,
+    ) {
         parts.truncate(2);
         let oven = s.containers[c].role == Role::OvenVessel;
         let tool = (!oven && self.rng.chance(0.5)).then(|| self.rng.pick(COOK_TOOLS));
@@ -737,12 +1243,20 @@ impl Generator<'_> {
         if container.contents.is_empty() {
             self.line(&["S", "empty"]);
         } else {
-            let mut labels: Vec<&str> = container.contents.iter().map(|&i| s.items[i].label).collect();
+            let mut labels: Vec<&str> = container
+                .contents
+                .iter()
+                .map(|&i| s.items[i].label)
+                .collect();
             labels.sort_unstable();
             self.related("contains", '{', &labels.join(","), '}');
         }
         if container.at_heat {
-            let (heat, on) = if container.role == Role::OvenVessel { (OVEN, "in") } else { (s.stove.label, "on") };
+            let (heat, on) = if container.role == Role::OvenVessel {
+                (OVEN, "in")
+            } else {
+                (s.stove.label, "on")
+            };
             self.related(on, '[', heat, ']');
         }
         if container.hot {
@@ -764,12 +1278,24 @@ impl Generator<'_> {
         let start = s.clock + self.rng.range(1, 6);
         let end = start + self.rng.range(1, 40);
         s.clock = end;
-        let _ = write!(self.out, "M\t{label}\t<{}:{:02},{}:{:02}>{}", start / 60, start % 60, end / 60, end % 60, self.nl);
+        let _ = write!(
+            self.out,
+            "M\t{label}\t<{}:{:02},{}:{:02}>{}",
+            start / 60,
+            start % 60,
+            end / 60,
+            end % 60,
+            self.nl
+        );
     }
 }
 
 fn preposition(container: &str) -> &'static str {
-    if FLAT.contains(&container) { "on" } else { "in" }
+    if FLAT.contains(&container) {
+        "on"
+    } else {
+        "in"
+    }
 }
 
 /// Moves item `i` into container `to`, out of wherever it was.
@@ -820,22 +1346,42 @@ mod tests {
     fn a_2000_unit_network_lints_without_errors() {
         let text = generate(2_000, 1);
         let report = lint(&text);
-        let errors: Vec<_> = report.diagnostics.iter().filter(|d| d.severity == Severity::Error).collect();
+        let errors: Vec<_> = report
+            .diagnostics
+            .iter()
+            .filter(|d| d.severity == Severity::Error)
+            .collect();
         assert!(errors.is_empty(), "{errors:#?}");
         // The only findings are the repeated units put there on purpose.
-        let other: Vec<_> = report.diagnostics.iter().filter(|d| d.code != "F503").collect();
+        let other: Vec<_> = report
+            .diagnostics
+            .iter()
+            .filter(|d| d.code != "F503")
+            .collect();
         assert!(other.is_empty(), "{other:#?}");
     }
 
     #[test]
     fn crlf_and_other_seeds_lint_clean_too() {
         for seed in 0..5 {
-            let options = SyntheticOptions { crlf: true, duplicate_fraction: 0.0, ..SyntheticOptions::new(1_000, seed) };
+            let options = SyntheticOptions {
+                crlf: true,
+                duplicate_fraction: 0.0,
+                ..SyntheticOptions::new(1_000, seed)
+            };
             let text = generate_with(&options);
             assert!(text.contains("\r\n") && !text.replace("\r\n", "").contains('\n'));
             let report = lint(&text);
-            let other: Vec<_> = report.diagnostics.iter().filter(|d| d.code != "F503").collect();
-            assert!(other.is_empty(), "seed {seed}: {:#?}", &other[..other.len().min(5)]);
+            let other: Vec<_> = report
+                .diagnostics
+                .iter()
+                .filter(|d| d.code != "F503")
+                .collect();
+            assert!(
+                other.is_empty(),
+                "seed {seed}: {:#?}",
+                &other[..other.len().min(5)]
+            );
         }
     }
 
@@ -864,14 +1410,27 @@ mod tests {
         let repeated = (units - distinct.len()) as f64 / units as f64;
         // The copies, plus the steps that two sessions happen to share (about 5%).
         assert!((0.30..=0.40).contains(&repeated), "{repeated}");
-        let none = generate_with(&SyntheticOptions { duplicate_fraction: 0.0, ..SyntheticOptions::new(units, 11) });
+        let none = generate_with(&SyntheticOptions {
+            duplicate_fraction: 0.0,
+            ..SyntheticOptions::new(units, 11)
+        });
         let report = lint(&none);
-        assert!(report.diagnostics.iter().filter(|d| d.code == "F503").count() < units * 8 / 100);
+        assert!(
+            report
+                .diagnostics
+                .iter()
+                .filter(|d| d.code == "F503")
+                .count()
+                < units * 8 / 100
+        );
     }
 
     #[test]
     fn outputs_feed_later_inputs() {
-        let text = generate_with(&SyntheticOptions { duplicate_fraction: 0.0, ..SyntheticOptions::new(2_000, 5) });
+        let text = generate_with(&SyntheticOptions {
+            duplicate_fraction: 0.0,
+            ..SyntheticOptions::new(2_000, 5)
+        });
         let source = Source::new("synthetic.txt", text.as_str());
         let parsed = crate::parse(&source, FileId(0));
         let mut network = Network::new();
@@ -885,13 +1444,27 @@ mod tests {
             made.extend(unit.output_ids());
         }
         // All but the first step of each session takes something an earlier step made.
-        assert!(fed * 10 >= network.units.len() * 8, "{fed} of {}", network.units.len());
+        assert!(
+            fed * 10 >= network.units.len() * 8,
+            "{fed} of {}",
+            network.units.len()
+        );
     }
 
     #[test]
     fn vocabulary_is_clean_and_disjoint() {
         let lists: &[&[&str]] = &[
-            SOLIDS, LIQUIDS, POWDERS, MIXTURES, BOARDS, BOWLS, STOVE_VESSELS, OVEN_VESSELS, SERVING, STOVES, &[OVEN],
+            SOLIDS,
+            LIQUIDS,
+            POWDERS,
+            MIXTURES,
+            BOARDS,
+            BOWLS,
+            STOVE_VESSELS,
+            OVEN_VESSELS,
+            SERVING,
+            STOVES,
+            &[OVEN],
         ];
         let mut seen = FxHashSet::default();
         for label in lists.iter().flat_map(|l| l.iter()) {
@@ -905,14 +1478,23 @@ mod tests {
             .copied()
             .collect();
         for tool in &tools {
-            assert!(!seen.contains(tool), "`{tool}` is a utensil and something else");
+            assert!(
+                !seen.contains(tool),
+                "`{tool}` is a utensil and something else"
+            );
         }
         for label in seen.iter().chain(&tools).chain(STORAGE) {
             assert!(!label.is_empty() && label.trim() == *label);
-            assert!(!label.chars().any(|c| c.is_uppercase() || "\t,[]{}#".contains(c)), "`{label}`");
+            assert!(
+                !label
+                    .chars()
+                    .any(|c| c.is_uppercase() || "\t,[]{}#".contains(c)),
+                "`{label}`"
+            );
         }
         assert!(SOLIDS.len() + LIQUIDS.len() + POWDERS.len() >= 300);
-        let containers = BOARDS.len() + BOWLS.len() + STOVE_VESSELS.len() + OVEN_VESSELS.len() + SERVING.len();
+        let containers =
+            BOARDS.len() + BOWLS.len() + STOVE_VESSELS.len() + OVEN_VESSELS.len() + SERVING.len();
         assert!(containers + tools.len() >= 50);
     }
 }

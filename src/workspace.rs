@@ -24,7 +24,9 @@ impl std::error::Error for InputError {}
 pub const EXTENSIONS: &[&str] = &["txt", "json"];
 
 fn has_known_extension(path: &Path) -> bool {
-    path.extension().and_then(|e| e.to_str()).is_some_and(|e| EXTENSIONS.iter().any(|k| k.eq_ignore_ascii_case(e)))
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| EXTENSIONS.iter().any(|k| k.eq_ignore_ascii_case(e)))
 }
 
 /// The files under `paths`: files as given, folders walked for `.txt` and `.json` files (hidden
@@ -32,18 +34,27 @@ fn has_known_extension(path: &Path) -> bool {
 pub fn collect_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, InputError> {
     let mut files = Vec::new();
     for path in paths {
-        let metadata = std::fs::metadata(path).map_err(|error| InputError { path: path.clone(), error })?;
+        let metadata = std::fs::metadata(path).map_err(|error| InputError {
+            path: path.clone(),
+            error,
+        })?;
         if !metadata.is_dir() {
             files.push(path.clone());
             continue;
         }
-        let walker = WalkDir::new(path).sort_by_file_name().into_iter().filter_entry(|e| {
-            e.depth() == 0 || !e.file_name().to_str().is_some_and(|n| n.starts_with('.'))
-        });
+        let walker = WalkDir::new(path)
+            .sort_by_file_name()
+            .into_iter()
+            .filter_entry(|e| {
+                e.depth() == 0 || !e.file_name().to_str().is_some_and(|n| n.starts_with('.'))
+            });
         for entry in walker {
             let entry = entry.map_err(|e| {
                 let path = e.path().map_or_else(|| path.clone(), Path::to_path_buf);
-                InputError { path, error: e.into() }
+                InputError {
+                    path,
+                    error: e.into(),
+                }
             })?;
             if entry.file_type().is_file() && has_known_extension(entry.path()) {
                 files.push(entry.into_path());
@@ -57,7 +68,10 @@ pub fn collect_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, InputError> {
 
 /// Reads one file as a source named by its path.
 pub fn read_source(path: &Path) -> Result<Source, InputError> {
-    let bytes = std::fs::read(path).map_err(|error| InputError { path: path.to_path_buf(), error })?;
+    let bytes = std::fs::read(path).map_err(|error| InputError {
+        path: path.to_path_buf(),
+        error,
+    })?;
     Ok(Source::from_bytes(path.display().to_string(), &bytes))
 }
 

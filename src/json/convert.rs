@@ -10,23 +10,44 @@ use serde::{Deserialize, Serialize};
 pub fn object_from_record(record: &ObjectRecord, network: &mut Network) -> ObjectId {
     let symbols = &mut network.symbols;
     let label = symbols.intern(&record.label);
-    let mut states: Vec<State> = record.states.iter().map(|s| State::plain(symbols.intern(s))).collect();
+    let mut states: Vec<State> = record
+        .states
+        .iter()
+        .map(|s| State::plain(symbols.intern(s)))
+        .collect();
     if !record.ingredients.is_empty() {
-        let items = record.ingredients.iter().map(|i| symbols.intern(i)).collect();
+        let items = record
+            .ingredients
+            .iter()
+            .map(|i| symbols.intern(i))
+            .collect();
         states.push(State::ingredients(symbols.intern("contains"), items));
     }
     if let Some(container) = &record.container {
-        states.push(State { name: symbols.intern("in"), relation: Relation::Object(symbols.intern(container)) });
+        states.push(State {
+            name: symbols.intern("in"),
+            relation: Relation::Object(symbols.intern(container)),
+        });
     }
     network.objects.intern(Object::new(label, states))
 }
 
 fn origin(file: FileId) -> Origin {
-    Origin { file, span: Span::default(), line: 1 }
+    Origin {
+        file,
+        span: Span::default(),
+        line: 1,
+    }
 }
 
 fn unit_object(object: ObjectId, moves: Option<bool>) -> UnitObject {
-    UnitObject { object, moves, category: None, goal: false, span: Span::default() }
+    UnitObject {
+        object,
+        moves,
+        category: None,
+        goal: false,
+        span: Span::default(),
+    }
 }
 
 fn plain_motion(label: &str, network: &mut Network) -> Motion {
@@ -44,18 +65,38 @@ fn plain_motion(label: &str, network: &mut Network) -> Motion {
     }
 }
 
-pub fn units_from_public(units: &[PublicUnit], file: FileId, network: &mut Network) -> Vec<FunctionalUnit> {
+pub fn units_from_public(
+    units: &[PublicUnit],
+    file: FileId,
+    network: &mut Network,
+) -> Vec<FunctionalUnit> {
     units
         .iter()
         .map(|u| {
-            let inputs = u.input_nodes.iter().map(|o| unit_object(object_from_record(o, network), None)).collect();
-            let outputs = u.output_nodes.iter().map(|o| unit_object(object_from_record(o, network), None)).collect();
-            FunctionalUnit { inputs, motion: plain_motion(&u.motion_node, network), outputs, origin: origin(file) }
+            let inputs = u
+                .input_nodes
+                .iter()
+                .map(|o| unit_object(object_from_record(o, network), None))
+                .collect();
+            let outputs = u
+                .output_nodes
+                .iter()
+                .map(|o| unit_object(object_from_record(o, network), None))
+                .collect();
+            FunctionalUnit {
+                inputs,
+                motion: plain_motion(&u.motion_node, network),
+                outputs,
+                origin: origin(file),
+            }
         })
         .collect()
 }
 
-fn object_from_unit_record(record: &UnitObjectRecord, network: &mut Network) -> Result<UnitObject, String> {
+fn object_from_unit_record(
+    record: &UnitObjectRecord,
+    network: &mut Network,
+) -> Result<UnitObject, String> {
     let symbols = &mut network.symbols;
     let label = symbols.intern(&record.label);
     let mut states = Vec::with_capacity(record.states.len());
@@ -63,35 +104,73 @@ fn object_from_unit_record(record: &UnitObjectRecord, network: &mut Network) -> 
         let name = symbols.intern(&state.name);
         states.push(match (&state.object, &state.ingredients) {
             (None, None) => State::plain(name),
-            (Some(o), None) => State { name, relation: Relation::Object(symbols.intern(o)) },
-            (None, Some(items)) => State::ingredients(name, items.iter().map(|i| symbols.intern(i)).collect()),
+            (Some(o), None) => State {
+                name,
+                relation: Relation::Object(symbols.intern(o)),
+            },
+            (None, Some(items)) => {
+                State::ingredients(name, items.iter().map(|i| symbols.intern(i)).collect())
+            }
             (Some(_), Some(_)) => {
-                return Err(format!("state `{}` of `{}` has both `object` and `ingredients`", state.name, record.label));
+                return Err(format!(
+                    "state `{}` of `{}` has both `object` and `ingredients`",
+                    state.name, record.label
+                ));
             }
         });
     }
     let object = network.objects.intern(Object::new(label, states));
-    Ok(UnitObject { object, moves: record.moves, category: record.category, goal: record.goal, span: Span::default() })
+    Ok(UnitObject {
+        object,
+        moves: record.moves,
+        category: record.category,
+        goal: record.goal,
+        span: Span::default(),
+    })
 }
 
 /// Model units from foon's own document.
-pub fn units_from_document(document: &SubgraphDocument, file: FileId, network: &mut Network) -> Result<Vec<FunctionalUnit>, String> {
+pub fn units_from_document(
+    document: &SubgraphDocument,
+    file: FileId,
+    network: &mut Network,
+) -> Result<Vec<FunctionalUnit>, String> {
     let mut units = Vec::with_capacity(document.units.len());
     for (index, record) in document.units.iter().enumerate() {
-        let inputs = record.inputs.iter().map(|o| object_from_unit_record(o, network)).collect::<Result<Vec<_>, _>>()?;
-        let outputs = record.outputs.iter().map(|o| object_from_unit_record(o, network)).collect::<Result<Vec<_>, _>>()?;
+        let inputs = record
+            .inputs
+            .iter()
+            .map(|o| object_from_unit_record(o, network))
+            .collect::<Result<Vec<_>, _>>()?;
+        let outputs = record
+            .outputs
+            .iter()
+            .map(|o| object_from_unit_record(o, network))
+            .collect::<Result<Vec<_>, _>>()?;
         let m = &record.motion;
         let times = match &m.times {
             None => MotionTimes::None,
             Some(TimesRecord::Word(w)) if w.eq_ignore_ascii_case("assumed") => MotionTimes::Assumed,
-            Some(TimesRecord::Word(w)) => return Err(format!("unit {}: times `{w}` is neither `assumed` nor a list of intervals", index + 1)),
-            Some(TimesRecord::Intervals(list)) => MotionTimes::Intervals(list.iter().map(|[s, e]| (*s, *e)).collect()),
+            Some(TimesRecord::Word(w)) => {
+                return Err(format!(
+                    "unit {}: times `{w}` is neither `assumed` nor a list of intervals",
+                    index + 1
+                ));
+            }
+            Some(TimesRecord::Intervals(list)) => {
+                MotionTimes::Intervals(list.iter().map(|[s, e]| (*s, *e)).collect())
+            }
         };
         let performer = match m.performer.as_deref() {
             None => None,
             Some(p) if p.eq_ignore_ascii_case("robot") => Some(Performer::Robot),
             Some(p) if p.eq_ignore_ascii_case("human") => Some(Performer::Human),
-            Some(p) => return Err(format!("unit {}: performer `{p}` is neither `robot` nor `human`", index + 1)),
+            Some(p) => {
+                return Err(format!(
+                    "unit {}: performer `{p}` is neither `robot` nor `human`",
+                    index + 1
+                ));
+            }
         };
         let motion = Motion {
             label: network.symbols.intern(&m.label),
@@ -102,7 +181,16 @@ pub fn units_from_document(document: &SubgraphDocument, file: FileId, network: &
             span: Span::default(),
         };
         let line = record.sources.first().map_or(1, |s| s.line);
-        units.push(FunctionalUnit { inputs, motion, outputs, origin: Origin { file, span: Span::default(), line } });
+        units.push(FunctionalUnit {
+            inputs,
+            motion,
+            outputs,
+            origin: Origin {
+                file,
+                span: Span::default(),
+                line,
+            },
+        });
     }
     Ok(units)
 }
@@ -116,17 +204,34 @@ fn record_from_object(object: &UnitObject, network: &Network) -> UnitObjectRecor
         .map(|s| {
             let name = symbols.resolve(s.name).to_string();
             match &s.relation {
-                Relation::None => StateRecord { name, object: None, ingredients: None },
-                Relation::Object(o) => StateRecord { name, object: Some(symbols.resolve(*o).to_string()), ingredients: None },
+                Relation::None => StateRecord {
+                    name,
+                    object: None,
+                    ingredients: None,
+                },
+                Relation::Object(o) => StateRecord {
+                    name,
+                    object: Some(symbols.resolve(*o).to_string()),
+                    ingredients: None,
+                },
                 Relation::Ingredients(items) => {
-                    let mut names: Vec<String> = items.iter().map(|i| symbols.resolve(*i).to_string()).collect();
+                    let mut names: Vec<String> = items
+                        .iter()
+                        .map(|i| symbols.resolve(*i).to_string())
+                        .collect();
                     names.sort_unstable();
-                    StateRecord { name, object: None, ingredients: Some(names) }
+                    StateRecord {
+                        name,
+                        object: None,
+                        ingredients: Some(names),
+                    }
                 }
             }
         })
         .collect();
-    states.sort_by(|a, b| (&a.name, &a.object, &a.ingredients).cmp(&(&b.name, &b.object, &b.ingredients)));
+    states.sort_by(|a, b| {
+        (&a.name, &a.object, &a.ingredients).cmp(&(&b.name, &b.object, &b.ingredients))
+    });
     UnitObjectRecord {
         label: symbols.resolve(model.label).to_string(),
         moves: object.moves,
@@ -148,10 +253,16 @@ pub fn document_from_units<'a>(
             let times = match &m.times {
                 MotionTimes::None => None,
                 MotionTimes::Assumed => Some(TimesRecord::Word("assumed".into())),
-                MotionTimes::Intervals(list) => Some(TimesRecord::Intervals(list.iter().map(|&(s, e)| [s, e]).collect())),
+                MotionTimes::Intervals(list) => Some(TimesRecord::Intervals(
+                    list.iter().map(|&(s, e)| [s, e]).collect(),
+                )),
             };
             UnitRecord {
-                inputs: unit.inputs.iter().map(|o| record_from_object(o, network)).collect(),
+                inputs: unit
+                    .inputs
+                    .iter()
+                    .map(|o| record_from_object(o, network))
+                    .collect(),
                 motion: MotionRecord {
                     label: network.symbols.resolve(m.label).to_string(),
                     composite: m.composite,
@@ -162,12 +273,20 @@ pub fn document_from_units<'a>(
                     }),
                     rate: m.rate,
                 },
-                outputs: unit.outputs.iter().map(|o| record_from_object(o, network)).collect(),
+                outputs: unit
+                    .outputs
+                    .iter()
+                    .map(|o| record_from_object(o, network))
+                    .collect(),
                 sources,
             }
         })
         .collect();
-    SubgraphDocument { format: SUBGRAPH_FORMAT.to_string(), version: 1, units }
+    SubgraphDocument {
+        format: SUBGRAPH_FORMAT.to_string(),
+        version: 1,
+        units,
+    }
 }
 
 /// foon_api's JSON export (`_saveFOON_json` in its `FOON_graph_analyser.py`).
@@ -251,7 +370,11 @@ fn foon_api_object(record: &FoonApiObject, network: &mut Network) -> UnitObject 
             // foon_api moves `{a,b}` onto the object; give it back to its `contains` state.
             None if !ingredients_placed && state.state_label == "contains" => {
                 ingredients_placed = true;
-                let items = record.ingredients.iter().map(|i| symbols.intern(i)).collect();
+                let items = record
+                    .ingredients
+                    .iter()
+                    .map(|i| symbols.intern(i))
+                    .collect();
                 states.push(State::ingredients(name, items));
                 continue;
             }
@@ -260,7 +383,11 @@ fn foon_api_object(record: &FoonApiObject, network: &mut Network) -> UnitObject 
         states.push(State { name, relation });
     }
     if !ingredients_placed {
-        let items = record.ingredients.iter().map(|i| symbols.intern(i)).collect();
+        let items = record
+            .ingredients
+            .iter()
+            .map(|i| symbols.intern(i))
+            .collect();
         states.push(State::ingredients(symbols.intern("contains"), items));
     }
     let moves = match &record.object_in_motion {
@@ -274,34 +401,63 @@ fn foon_api_object(record: &FoonApiObject, network: &mut Network) -> UnitObject 
 
 /// `m:ss` or `h:mm:ss` in seconds.
 fn seconds(text: &str) -> Option<u32> {
-    let parts: Vec<u32> = text.split(':').map(|p| p.trim().parse().ok()).collect::<Option<_>>()?;
-    (2..=3).contains(&parts.len()).then(|| parts.iter().fold(0, |acc, p| acc * 60 + p))
+    let parts: Vec<u32> = text
+        .split(':')
+        .map(|p| p.trim().parse().ok())
+        .collect::<Option<_>>()?;
+    (2..=3)
+        .contains(&parts.len())
+        .then(|| parts.iter().fold(0, |acc, p| acc * 60 + p))
 }
 
-pub fn units_from_foon_api(document: &FoonApiDocument, file: FileId, network: &mut Network) -> Vec<FunctionalUnit> {
+pub fn units_from_foon_api(
+    document: &FoonApiDocument,
+    file: FileId,
+    network: &mut Network,
+) -> Vec<FunctionalUnit> {
     document
         .functional_units
         .iter()
         .map(|u| {
-            let inputs = u.input_nodes.iter().map(|o| foon_api_object(o, network)).collect();
-            let outputs = u.output_nodes.iter().map(|o| foon_api_object(o, network)).collect();
+            let inputs = u
+                .input_nodes
+                .iter()
+                .map(|o| foon_api_object(o, network))
+                .collect();
+            let outputs = u
+                .output_nodes
+                .iter()
+                .map(|o| foon_api_object(o, network))
+                .collect();
             let m = &u.motion_node;
             let mut motion = plain_motion(&m.motion_label, network);
             motion.times = match (m.start_time.as_deref(), m.end_time.as_deref()) {
-                (Some(s), Some(e)) if s.eq_ignore_ascii_case("assumed") && e.eq_ignore_ascii_case("assumed") => MotionTimes::Assumed,
+                (Some(s), Some(e))
+                    if s.eq_ignore_ascii_case("assumed") && e.eq_ignore_ascii_case("assumed") =>
+                {
+                    MotionTimes::Assumed
+                }
                 (Some(s), Some(e)) => match (seconds(s), seconds(e)) {
                     (Some(s), Some(e)) => MotionTimes::Intervals(vec![(s, e)]),
                     _ => MotionTimes::None,
                 },
                 _ => MotionTimes::None,
             };
-            motion.performer = m.robot_type.as_deref().and_then(|r| match r.to_ascii_lowercase().as_str() {
-                "robot" => Some(Performer::Robot),
-                "human" => Some(Performer::Human),
-                _ => None,
-            });
+            motion.performer =
+                m.robot_type
+                    .as_deref()
+                    .and_then(|r| match r.to_ascii_lowercase().as_str() {
+                        "robot" => Some(Performer::Robot),
+                        "human" => Some(Performer::Human),
+                        _ => None,
+                    });
             motion.rate = m.weight_success;
-            FunctionalUnit { inputs, motion, outputs, origin: origin(file) }
+            FunctionalUnit {
+                inputs,
+                motion,
+                outputs,
+                origin: origin(file),
+            }
         })
         .collect()
 }

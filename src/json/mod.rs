@@ -41,11 +41,17 @@ pub enum JsonContent {
 /// Which shape a parsed value has, judged by its keys.
 pub fn detect(value: &Value) -> Option<Shape> {
     match value {
-        Value::Object(map) if map.get("format").and_then(Value::as_str) == Some(SUBGRAPH_FORMAT) => Some(Shape::Subgraph),
+        Value::Object(map)
+            if map.get("format").and_then(Value::as_str) == Some(SUBGRAPH_FORMAT) =>
+        {
+            Some(Shape::Subgraph)
+        }
         Value::Object(map) if map.contains_key("functional_units") => Some(Shape::FoonApi),
         Value::Array(items) => match items.first() {
             None => Some(Shape::Objects),
-            Some(Value::Object(first)) if first.contains_key("input_nodes") || first.contains_key("motion_node") => {
+            Some(Value::Object(first))
+                if first.contains_key("input_nodes") || first.contains_key("motion_node") =>
+            {
                 Some(Shape::PublicList)
             }
             Some(Value::Object(first)) if first.contains_key("label") => Some(Shape::Objects),
@@ -56,33 +62,53 @@ pub fn detect(value: &Value) -> Option<Shape> {
 }
 
 /// Reads a JSON source of any known shape. Units are added to `network`.
-pub fn read(source: &Source, file: FileId, network: &mut Network) -> Result<JsonContent, Diagnostic> {
-    let value: Value = serde_json::from_str(&source.text).map_err(|e| error("F801", source, file, &e, "invalid JSON"))?;
+pub fn read(
+    source: &Source,
+    file: FileId,
+    network: &mut Network,
+) -> Result<JsonContent, Diagnostic> {
+    let value: Value = serde_json::from_str(&source.text)
+        .map_err(|e| error("F801", source, file, &e, "invalid JSON"))?;
     let Some(shape) = detect(&value) else {
         let span = Span::new(0, source.text.len().min(1));
-        return Err(Diagnostic::new("F802", file, span, "JSON of no shape foon reads")
-            .with_label("this document")
-            .with_note(format!("expected {EXPECTED_SHAPES}")));
+        return Err(
+            Diagnostic::new("F802", file, span, "JSON of no shape foon reads")
+                .with_label("this document")
+                .with_note(format!("expected {EXPECTED_SHAPES}")),
+        );
     };
     match shape {
-        Shape::Objects => Ok(JsonContent::Objects(typed(source, file, "kitchen/goal list")?)),
+        Shape::Objects => Ok(JsonContent::Objects(typed(
+            source,
+            file,
+            "kitchen/goal list",
+        )?)),
         Shape::PublicList => {
             let units: Vec<PublicUnit> = typed(source, file, "public subgraph list")?;
-            Ok(JsonContent::Units(convert::units_from_public(&units, file, network)))
+            Ok(JsonContent::Units(convert::units_from_public(
+                &units, file, network,
+            )))
         }
         Shape::Subgraph => {
             let document: SubgraphDocument = typed(source, file, "foon subgraph")?;
             if document.version != 1 {
-                return Err(Diagnostic::new("F803", file, Span::new(0, 1), format!("subgraph version {} is not supported", document.version))
-                    .with_note("this foon reads version 1"));
+                return Err(Diagnostic::new(
+                    "F803",
+                    file,
+                    Span::new(0, 1),
+                    format!("subgraph version {} is not supported", document.version),
+                )
+                .with_note("this foon reads version 1"));
             }
-            convert::units_from_document(&document, file, network).map(JsonContent::Units).map_err(|message| {
-                Diagnostic::new("F803", file, Span::new(0, 1), message)
-            })
+            convert::units_from_document(&document, file, network)
+                .map(JsonContent::Units)
+                .map_err(|message| Diagnostic::new("F803", file, Span::new(0, 1), message))
         }
         Shape::FoonApi => {
             let document: convert::FoonApiDocument = typed(source, file, "foon_api document")?;
-            Ok(JsonContent::Units(convert::units_from_foon_api(&document, file, network)))
+            Ok(JsonContent::Units(convert::units_from_foon_api(
+                &document, file, network,
+            )))
         }
     }
 }
@@ -98,17 +124,38 @@ pub fn lint(source: &Source, file: FileId) -> Vec<Diagnostic> {
 
 fn typed<T: DeserializeOwned>(source: &Source, file: FileId, shape: &str) -> Result<T, Diagnostic> {
     serde_json::from_str(&source.text).map_err(|e| {
-        error("F803", source, file, &e, &format!("does not match the {shape} schema"))
-            .with_note(format!("read as a {shape}: see schema/ for its fields"))
+        error(
+            "F803",
+            source,
+            file,
+            &e,
+            &format!("does not match the {shape} schema"),
+        )
+        .with_note(format!("read as a {shape}: see schema/ for its fields"))
     })
 }
 
-fn error(code: &'static str, source: &Source, file: FileId, e: &serde_json::Error, what: &str) -> Diagnostic {
-    let at = source.offset_of(e.line(), e.column().max(1));
-    let start = at.saturating_sub(1).min(source.text.len());
+fn error(
+    code: &'static str,
+    source: &Source,
+    file: FileId,
+    e: &serde_json::Error,
+    what: &str,
+) -> Diagnostic {
+    // serde_json's column is 1-based and names the character where it stopped.
+    let start = source
+        .offset_of(e.line(), e.column().max(1))
+        .min(source.text.len());
     let end = (start + 1).min(source.text.len()).max(start);
-    let span = Span::new(source.text.floor_char_boundary(start), source.text.ceil_char_boundary(end));
+    let span = Span::new(
+        source.text.floor_char_boundary(start),
+        source.text.ceil_char_boundary(end),
+    );
     let message = e.to_string();
-    let detail = message.split(" at line ").next().unwrap_or(&message).to_string();
+    let detail = message
+        .split(" at line ")
+        .next()
+        .unwrap_or(&message)
+        .to_string();
     Diagnostic::new(code, file, span, format!("{what}: {detail}")).with_label(detail)
 }

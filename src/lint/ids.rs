@@ -34,7 +34,13 @@ pub fn check_file(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<IdUse> {
             Some((id, span)) => {
                 *with.entry(kind).or_default() += 1;
                 if let Some(label) = label {
-                    uses.push(IdUse { kind, id, label: input.text(label).to_string(), file: input.file, span: span.cover(label) });
+                    uses.push(IdUse {
+                        kind,
+                        id,
+                        label: input.text(label).to_string(),
+                        file: input.file,
+                        span: span.cover(label),
+                    });
                 }
             }
             None => {
@@ -49,9 +55,16 @@ pub fn check_file(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<IdUse> {
         let digit = uses[0].id;
         out.push(
             input
-                .diagnostic("F603", uses[0].span, format!("every tag carries the digit {digit}: not ids"))
+                .diagnostic(
+                    "F603",
+                    uses[0].span,
+                    format!("every tag carries the digit {digit}: not ids"),
+                )
                 .with_label("and so do all other lines")
-                .with_note(format!("{} lines; the digits are ignored and no id checks run on this file", uses.len()))
+                .with_note(format!(
+                    "{} lines; the digits are ignored and no id checks run on this file",
+                    uses.len()
+                ))
                 .with_help("drop the digits: `O⇥label`, `S⇥state`, `M⇥motion`"),
         );
         return Vec::new();
@@ -60,7 +73,11 @@ pub fn check_file(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<IdUse> {
         if let Some(&ids) = with.get(kind) {
             out.push(
                 input
-                    .diagnostic("F604", *first, format!("{count} `{kind}` lines without an id, {ids} with"))
+                    .diagnostic(
+                        "F604",
+                        *first,
+                        format!("{count} `{kind}` lines without an id, {ids} with"),
+                    )
                     .with_label("first line without an id")
                     .with_help("give every line of the file an id, or none"),
             );
@@ -79,19 +96,38 @@ pub fn check_run(uses: &[IdUse], out: &mut Vec<Diagnostic>) {
         let first = *by_id.entry((u.kind, u.id)).or_insert(u);
         if first.label != u.label && reported.insert((u.kind, u.id, u.label.as_str())) {
             out.push(
-                Diagnostic::new("F601", u.file, u.span, format!("id {}{} names `{}` here and `{}` before", u.kind, u.id, u.label, first.label))
-                    .with_label("second label for this id")
-                    .with_secondary(first.file, first.span, "first label")
-                    .with_help(format!("use one label for {}{}, or give `{}` its own id", u.kind, u.id, u.label)),
+                Diagnostic::new(
+                    "F601",
+                    u.file,
+                    u.span,
+                    format!(
+                        "id {}{} names `{}` here and `{}` before",
+                        u.kind, u.id, u.label, first.label
+                    ),
+                )
+                .with_label("second label for this id")
+                .with_secondary(first.file, first.span, "first label")
+                .with_help(format!(
+                    "use one label for {}{}, or give `{}` its own id",
+                    u.kind, u.id, u.label
+                )),
             );
         }
         let first = *by_label.entry((u.kind, u.label.as_str())).or_insert(u);
         if first.id != u.id && reported.insert((u.kind, u.id, u.label.as_str())) {
             out.push(
-                Diagnostic::new("F602", u.file, u.span, format!("`{}` has id {}{} here and {}{} before", u.label, u.kind, u.id, u.kind, first.id))
-                    .with_label("second id for this label")
-                    .with_secondary(first.file, first.span, "first id")
-                    .with_help(format!("write {}{}", u.kind, first.id)),
+                Diagnostic::new(
+                    "F602",
+                    u.file,
+                    u.span,
+                    format!(
+                        "`{}` has id {}{} here and {}{} before",
+                        u.label, u.kind, u.id, u.kind, first.id
+                    ),
+                )
+                .with_label("second id for this label")
+                .with_secondary(first.file, first.span, "first id")
+                .with_help(format!("write {}{}", u.kind, first.id)),
             );
         }
     }

@@ -27,7 +27,12 @@ pub struct FileInput<'a> {
 }
 
 impl<'a> FileInput<'a> {
-    pub fn diagnostic(&self, code: &'static str, span: Span, message: impl Into<String>) -> Diagnostic {
+    pub fn diagnostic(
+        &self,
+        code: &'static str,
+        span: Span,
+        message: impl Into<String>,
+    ) -> Diagnostic {
         Diagnostic::new(code, self.file, span, message)
     }
 
@@ -58,7 +63,9 @@ impl LintReport {
 
     /// Whether the run fails: any error, or any warning when warnings are denied.
     pub fn fails(&self, deny_warnings: bool) -> bool {
-        self.diagnostics.iter().any(|d| d.severity == Severity::Error || (deny_warnings && d.severity == Severity::Warning))
+        self.diagnostics.iter().any(|d| {
+            d.severity == Severity::Error || (deny_warnings && d.severity == Severity::Warning)
+        })
     }
 }
 
@@ -70,7 +77,11 @@ pub struct LintOptions {
 }
 
 /// Lints one FOON text file: parse diagnostics plus every per-file rule.
-pub fn lint_text(source: &Source, file: FileId, network: &mut Network) -> (Vec<Diagnostic>, Vec<ids::IdUse>) {
+pub fn lint_text(
+    source: &Source,
+    file: FileId,
+    network: &mut Network,
+) -> (Vec<Diagnostic>, Vec<ids::IdUse>) {
     lint_text_with(source, file, network, &LintOptions::default())
 }
 
@@ -105,11 +116,20 @@ pub fn check_text(
 ) -> LintedFile {
     let parsed = syntax::parse(source, file);
     if let Some(not_foon) = not_foon_text(&parsed, source, file) {
-        return LintedFile { diagnostics: vec![not_foon], ..LintedFile::default() };
+        return LintedFile {
+            diagnostics: vec![not_foon],
+            ..LintedFile::default()
+        };
     }
     let units = lower_file(&parsed.file, source, file, network);
     let mut diagnostics = parsed.diagnostics;
-    let input = FileInput { file, source, syntax: &parsed.file, network, units: &units };
+    let input = FileInput {
+        file,
+        source,
+        syntax: &parsed.file,
+        network,
+        units: &units,
+    };
     structure::check(&input, &mut diagnostics);
     values::check(&input, &mut diagnostics);
     objects::check(&input, &mut diagnostics);
@@ -124,24 +144,41 @@ pub fn check_text(
     let id_uses = ids::check_file(&input, &mut diagnostics);
     let lines = &parsed.file.lines;
     let spans = parsed.file.units.iter().map(|u| {
-        let last = u.terminator.unwrap_or(u.end_line.saturating_sub(1)).min(lines.len().saturating_sub(1));
+        let last = u
+            .terminator
+            .unwrap_or(u.end_line.saturating_sub(1))
+            .min(lines.len().saturating_sub(1));
         let first = u.first_line.min(last);
-        lines.get(first).map_or(Span::default(), |l| l.span.cover(lines[last].span))
+        lines
+            .get(first)
+            .map_or(Span::default(), |l| l.span.cover(lines[last].span))
     });
     let units = units.iter().copied().zip(spans).collect();
-    LintedFile { diagnostics, id_uses, units }
+    LintedFile {
+        diagnostics,
+        id_uses,
+        units,
+    }
 }
 
 /// One F110 for a file with unknown lines and no FOON line at all, instead of one F101 a line.
 fn not_foon_text(parsed: &syntax::Parsed, source: &Source, file: FileId) -> Option<Diagnostic> {
     use crate::syntax::ast::LineKind;
     let lines = &parsed.file.lines;
-    let foon = lines.iter().any(|l| matches!(l.kind, LineKind::Object(_) | LineKind::State(_) | LineKind::Motion(_) | LineKind::Separator));
+    let foon = lines.iter().any(|l| {
+        matches!(
+            l.kind,
+            LineKind::Object(_) | LineKind::State(_) | LineKind::Motion(_) | LineKind::Separator
+        )
+    });
     let first_unknown = lines.iter().find(|l| matches!(l.kind, LineKind::Unknown))?;
     if foon {
         return None;
     }
-    let unknown = lines.iter().filter(|l| matches!(l.kind, LineKind::Unknown)).count();
+    let unknown = lines
+        .iter()
+        .filter(|l| matches!(l.kind, LineKind::Unknown))
+        .count();
     let _ = source;
     Some(
         Diagnostic::new("F110", file, first_unknown.span, "not a FOON file")
@@ -177,9 +214,14 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
     ids::check_run(&id_uses, &mut diagnostics);
     vocabulary.check(&mut diagnostics);
     diagnostics.sort_by_key(|d| (d.file, d.span.start, d.span.end, d.code));
-    LintReport { diagnostics, files: db.len() }
+    LintReport {
+        diagnostics,
+        files: db.len(),
+    }
 }
 
 pub fn is_json(name: &str) -> bool {
-    name.rsplit('.').next().is_some_and(|ext| ext.eq_ignore_ascii_case("json"))
+    name.rsplit('.')
+        .next()
+        .is_some_and(|ext| ext.eq_ignore_ascii_case("json"))
 }

@@ -8,13 +8,23 @@ use crate::syntax::ast::LineKind;
 
 pub fn check(input: &FileInput, rates: &RateTable, out: &mut Vec<Diagnostic>) {
     for line in &input.syntax.lines {
-        let LineKind::Motion(motion) = &line.kind else { continue };
+        let LineKind::Motion(motion) = &line.kind else {
+            continue;
+        };
         let Some(label) = motion.label else { continue };
         let name = input.text(label);
-        let lookup = if motion.composite.is_some() { format!("{name}*") } else { name.to_string() };
+        let lookup = if motion.composite.is_some() {
+            format!("{name}*")
+        } else {
+            name.to_string()
+        };
         let Some(entry) = rates.entry(&lookup) else {
             let mut d = input
-                .diagnostic("F905", label, format!("motion `{name}` has no success rate"))
+                .diagnostic(
+                    "F905",
+                    label,
+                    format!("motion `{name}` has no success rate"),
+                )
                 .with_label("not in the success-rate file");
             if let Some(suggestion) = rates.suggest(name) {
                 d = d.with_help(format!("did you mean `{suggestion}`?"));
@@ -29,9 +39,20 @@ pub fn check(input: &FileInput, rates: &RateTable, out: &mut Vec<Diagnostic>) {
                 if (rate - entry.rate).abs() > 1e-9 {
                     out.push(
                         input
-                            .diagnostic("F906", rate_span, format!("rate {rate} differs from the file's {} for `{name}`", entry.rate))
+                            .diagnostic(
+                                "F906",
+                                rate_span,
+                                format!(
+                                    "rate {rate} differs from the file's {} for `{name}`",
+                                    entry.rate
+                                ),
+                            )
                             .with_label("weighted-FOON rate")
-                            .with_secondary(rates.file, entry.line_span, "the success-rate file says")
+                            .with_secondary(
+                                rates.file,
+                                entry.line_span,
+                                "the success-rate file says",
+                            )
                             .with_note("planning uses the file's rate"),
                     );
                 }

@@ -6,7 +6,12 @@ use crate::source::Span;
 use crate::syntax::ast::{LineKind, ObjectSyntax, StateLine, StateValue};
 
 /// Plain states that exclude each other on one object.
-const OPPOSITES: &[(&str, &str)] = &[("on", "off"), ("raw", "cooked"), ("clean", "dirty"), ("empty", "full")];
+const OPPOSITES: &[(&str, &str)] = &[
+    ("on", "off"),
+    ("raw", "cooked"),
+    ("clean", "dirty"),
+    ("empty", "full"),
+];
 
 pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
     for unit in &input.syntax.units {
@@ -34,7 +39,9 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
     let lines = &input.syntax.lines;
     let mut states: Vec<StateView> = Vec::with_capacity(object.states.len());
     for &index in &object.states {
-        let LineKind::State(state) = &lines[index].kind else { continue };
+        let LineKind::State(state) = &lines[index].kind else {
+            continue;
+        };
         let Some(name) = state.name else { continue };
         check_ingredients(input, state, out);
         let value = match &state.value {
@@ -47,21 +54,39 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
             }
             _ => None,
         };
-        let view = StateView { span: lines[index].span, name: input.text(name), value };
-        if let Some(first) = states.iter().find(|s| s.name == view.name && s.value == view.value) {
+        let view = StateView {
+            span: lines[index].span,
+            name: input.text(name),
+            value,
+        };
+        if let Some(first) = states
+            .iter()
+            .find(|s| s.name == view.name && s.value == view.value)
+        {
             out.push(
                 input
-                    .diagnostic("F401", view.span, format!("duplicate state `{}`", view.name))
+                    .diagnostic(
+                        "F401",
+                        view.span,
+                        format!("duplicate state `{}`", view.name),
+                    )
                     .with_label("listed again")
                     .with_secondary(input.file, first.span, "first listed here")
                     .with_help("delete this line"),
             );
             continue;
         }
-        if let Some(first) = states.iter().find(|s| s.name == view.name && s.value.is_some() && view.value.is_some()) {
+        if let Some(first) = states
+            .iter()
+            .find(|s| s.name == view.name && s.value.is_some() && view.value.is_some())
+        {
             out.push(
                 input
-                    .diagnostic("F402", view.span, format!("`{}` twice with different targets", view.name))
+                    .diagnostic(
+                        "F402",
+                        view.span,
+                        format!("`{}` twice with different targets", view.name),
+                    )
                     .with_label("second target")
                     .with_secondary(input.file, first.span, "first target")
                     .with_note("an object has one value per relation")
@@ -76,7 +101,10 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
 fn check_contradictions(input: &FileInput, states: &[StateView], out: &mut Vec<Diagnostic>) {
     let plain = |name: &str| states.iter().find(|s| s.value.is_none() && s.name == name);
     if let Some(empty) = plain("empty") {
-        if let Some(contains) = states.iter().find(|s| matches!(s.value, Some(Value::Ingredients(_)))) {
+        if let Some(contains) = states
+            .iter()
+            .find(|s| matches!(s.value, Some(Value::Ingredients(_))))
+        {
             out.push(
                 input
                     .diagnostic("F403", empty.span, "`empty` together with `contains`")
@@ -88,10 +116,18 @@ fn check_contradictions(input: &FileInput, states: &[StateView], out: &mut Vec<D
     }
     for (a, b) in OPPOSITES {
         if let (Some(first), Some(second)) = (plain(a), plain(b)) {
-            let (first, second) = if first.span < second.span { (first, second) } else { (second, first) };
+            let (first, second) = if first.span < second.span {
+                (first, second)
+            } else {
+                (second, first)
+            };
             out.push(
                 input
-                    .diagnostic("F403", second.span, format!("`{}` together with `{}`", second.name, first.name))
+                    .diagnostic(
+                        "F403",
+                        second.span,
+                        format!("`{}` together with `{}`", second.name, first.name),
+                    )
                     .with_label("contradicts")
                     .with_secondary(input.file, first.span, "this state")
                     .with_help("keep the state that holds after this step"),
@@ -101,7 +137,9 @@ fn check_contradictions(input: &FileInput, states: &[StateView], out: &mut Vec<D
 }
 
 fn check_ingredients(input: &FileInput, state: &StateLine, out: &mut Vec<Diagnostic>) {
-    let Some(StateValue::Ingredients { items, .. }) = &state.value else { return };
+    let Some(StateValue::Ingredients { items, .. }) = &state.value else {
+        return;
+    };
     for (i, item) in items.iter().enumerate() {
         let name = input.text(*item);
         if let Some(first) = items[..i].iter().find(|s| input.text(**s) == name) {
@@ -121,10 +159,21 @@ fn check_duplicate_objects(input: &FileInput, out: &mut Vec<Diagnostic>) {
         for list in [&unit.inputs, &unit.outputs] {
             for (i, object) in list.iter().enumerate() {
                 if let Some(first) = list[..i].iter().find(|o| o.object == object.object) {
-                    let side = if std::ptr::eq(list, &unit.inputs) { "inputs" } else { "outputs" };
+                    let side = if std::ptr::eq(list, &unit.inputs) {
+                        "inputs"
+                    } else {
+                        "outputs"
+                    };
                     out.push(
                         input
-                            .diagnostic("F405", object.span, format!("`{}` twice among the {side}", input.network.describe(object.object)))
+                            .diagnostic(
+                                "F405",
+                                object.span,
+                                format!(
+                                    "`{}` twice among the {side}",
+                                    input.network.describe(object.object)
+                                ),
+                            )
                             .with_label("same label and states")
                             .with_secondary(input.file, first.span, "first here")
                             .with_help("delete the copy, or annotate how the two differ"),

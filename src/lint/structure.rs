@@ -10,7 +10,11 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
     for (index, unit) in units.iter().enumerate() {
         for &state in &unit.orphan_states {
             let after_motion = unit.motions.first().is_some_and(|&m| m < state);
-            let label = if after_motion { "no output object above it" } else { "no object line above it in this unit" };
+            let label = if after_motion {
+                "no output object above it"
+            } else {
+                "no object line above it in this unit"
+            };
             out.push(
                 input
                     .diagnostic("F201", lines[state].span, "state line before any object")
@@ -40,7 +44,11 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
             let last = last_content_line(unit).unwrap_or(unit.first_line);
             out.push(
                 input
-                    .diagnostic("F207", lines[last].span, "the last unit has no closing `//`")
+                    .diagnostic(
+                        "F207",
+                        lines[last].span,
+                        "the last unit has no closing `//`",
+                    )
                     .with_label("the file ends after this line")
                     .with_help("add a line `//` at the end of the file"),
             );
@@ -93,6 +101,13 @@ fn check_motions(input: &FileInput, unit: &UnitSyntax, out: &mut Vec<Diagnostic>
 }
 
 fn last_content_line(unit: &UnitSyntax) -> Option<usize> {
-    let objects = unit.inputs.iter().chain(&unit.outputs).flat_map(|o| std::iter::once(o.line).chain(o.states.iter().copied()));
-    objects.chain(unit.motions.iter().copied()).chain(unit.orphan_states.iter().copied()).max()
+    let objects = unit
+        .inputs
+        .iter()
+        .chain(&unit.outputs)
+        .flat_map(|o| std::iter::once(o.line).chain(o.states.iter().copied()));
+    objects
+        .chain(unit.motions.iter().copied())
+        .chain(unit.orphan_states.iter().copied())
+        .max()
 }

@@ -15,9 +15,15 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
                 if let Some(at) = text.find(", ").or_else(|| text.find(" ,")) {
                     out.push(
                         input
-                            .diagnostic("F704", span.sub(at, at + 2), "space next to a comma in an ingredient list")
+                            .diagnostic(
+                                "F704",
+                                span.sub(at, at + 2),
+                                "space next to a comma in an ingredient list",
+                            )
                             .with_label("here")
-                            .with_help(text.split(',').map(str::trim).collect::<Vec<_>>().join(",")),
+                            .with_help(
+                                text.split(',').map(str::trim).collect::<Vec<_>>().join(","),
+                            ),
                     );
                 }
             }
@@ -30,17 +36,33 @@ fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
     let trimmed = text.trim_end_matches([' ', '\t']);
     if trimmed.len() < text.len() {
         let span = line.span.sub(trimmed.len(), text.len());
-        let what = if trimmed.is_empty() { "whitespace-only line" } else { "trailing whitespace" };
-        out.push(input.diagnostic("F701", span, what).with_label("here").with_help("delete it"));
+        let what = if trimmed.is_empty() {
+            "whitespace-only line"
+        } else {
+            "trailing whitespace"
+        };
+        out.push(
+            input
+                .diagnostic("F701", span, what)
+                .with_label("here")
+                .with_help("delete it"),
+        );
         return;
     }
-    if line.separator == Separator::Spaces || matches!(line.kind, LineKind::Comment { .. } | LineKind::Blank) {
+    if line.separator == Separator::Spaces
+        || matches!(line.kind, LineKind::Comment { .. } | LineKind::Blank)
+    {
         return;
     }
     for field in &line.fields {
         if field.span.is_empty() && field.raw.is_empty() && field.raw.start > line.span.start {
             let at = Span::new(field.raw.start as usize - 1, field.raw.start as usize + 1);
-            out.push(input.diagnostic("F701", at, "two TABs in a row").with_label("empty field").with_help("delete one TAB"));
+            out.push(
+                input
+                    .diagnostic("F701", at, "two TABs in a row")
+                    .with_label("empty field")
+                    .with_help("delete one TAB"),
+            );
             return;
         }
         if field.span != field.raw && !field.span.is_empty() {
@@ -49,7 +71,12 @@ fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
             } else {
                 Span::new(field.span.end as usize, field.raw.end as usize)
             };
-            out.push(input.diagnostic("F701", span, "spaces around a field").with_label("here").with_help("delete them"));
+            out.push(
+                input
+                    .diagnostic("F701", span, "spaces around a field")
+                    .with_label("here")
+                    .with_help("delete them"),
+            );
             return;
         }
     }
@@ -70,7 +97,10 @@ fn check_case(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
         }
         _ => return,
     };
-    if let Some(&span) = labels.iter().find(|s| input.text(**s).chars().any(char::is_uppercase)) {
+    if let Some(&span) = labels
+        .iter()
+        .find(|s| input.text(**s).chars().any(char::is_uppercase))
+    {
         let text = input.text(span);
         out.push(
             input

@@ -13,11 +13,20 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
         if key.inputs == key.outputs {
             out.push(
                 input
-                    .diagnostic("F501", unit.motion.span, format!("`{motion}` changes nothing"))
+                    .diagnostic(
+                        "F501",
+                        unit.motion.span,
+                        format!("`{motion}` changes nothing"),
+                    )
                     .with_label("the outputs equal the inputs")
-                    .with_help("add the state the motion changes to the outputs, or delete the unit"),
+                    .with_help(
+                        "add the state the motion changes to the outputs, or delete the unit",
+                    ),
             );
-        } else if unit.output_ids().all(|o| key.inputs.binary_search(&o).is_ok()) {
+        } else if unit
+            .output_ids()
+            .all(|o| key.inputs.binary_search(&o).is_ok())
+        {
             out.push(
                 input
                     .diagnostic("F502", unit.motion.span, format!("`{motion}` makes nothing it does not need"))

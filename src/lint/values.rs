@@ -13,9 +13,15 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
                     if text != "0" && text != "1" {
                         out.push(
                             input
-                                .diagnostic("F301", flag, format!("moves flag `{text}` is not 0 or 1"))
+                                .diagnostic(
+                                    "F301",
+                                    flag,
+                                    format!("moves flag `{text}` is not 0 or 1"),
+                                )
                                 .with_label("expected `0` or `1`")
-                                .with_note("1: the object is moved in this step; 0: it stays where it is"),
+                                .with_note(
+                                    "1: the object is moved in this step; 0: it stays where it is",
+                                ),
                         );
                     }
                 }
@@ -23,7 +29,11 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
                     if input.text(category).parse::<u32>().is_err() {
                         out.push(
                             input
-                                .diagnostic("F307", category, "object category is not a whole number")
+                                .diagnostic(
+                                    "F307",
+                                    category,
+                                    "object category is not a whole number",
+                                )
                                 .with_label("expected a category number"),
                         );
                     }
@@ -37,7 +47,11 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
                         Ok(value) if (0.0..=1.0).contains(&value) => {}
                         _ => out.push(
                             input
-                                .diagnostic("F306", rate, format!("rate `{text}` is not a number in [0, 1]"))
+                                .diagnostic(
+                                    "F306",
+                                    rate,
+                                    format!("rate `{text}` is not a number in [0, 1]"),
+                                )
                                 .with_label("a success rate is a probability"),
                         ),
                     }
@@ -55,7 +69,11 @@ fn check_times(input: &FileInput, times: &Times, out: &mut Vec<Diagnostic>) {
                 if input.text(span) != "Assumed" {
                     out.push(
                         input
-                            .diagnostic("F305", span, format!("`{}` should be `Assumed`", input.text(span)))
+                            .diagnostic(
+                                "F305",
+                                span,
+                                format!("`{}` should be `Assumed`", input.text(span)),
+                            )
                             .with_label("write it with a capital A")
                             .with_help("Assumed"),
                     );
@@ -79,9 +97,19 @@ fn check_times(input: &FileInput, times: &Times, out: &mut Vec<Diagnostic>) {
                 if start.seconds > end.seconds {
                     out.push(
                         input
-                            .diagnostic("F303", start.span.cover(end.span), "the motion ends before it starts")
-                            .with_label(format!("{} is after {}", input.text(start.span), input.text(end.span)))
-                            .with_help("check the times against the video; perhaps they are swapped"),
+                            .diagnostic(
+                                "F303",
+                                start.span.cover(end.span),
+                                "the motion ends before it starts",
+                            )
+                            .with_label(format!(
+                                "{} is after {}",
+                                input.text(start.span),
+                                input.text(end.span)
+                            ))
+                            .with_help(
+                                "check the times against the video; perhaps they are swapped",
+                            ),
                     );
                 }
             }

@@ -75,7 +75,9 @@ impl Vocabulary {
                         self.add(Kind::State, input.text(name), input.file, name);
                     }
                     match &s.value {
-                        Some(StateValue::Object { inner, .. }) => self.add(Kind::Object, input.text(*inner), input.file, *inner),
+                        Some(StateValue::Object { inner, .. }) => {
+                            self.add(Kind::Object, input.text(*inner), input.file, *inner)
+                        }
                         Some(StateValue::Ingredients { items, .. }) => {
                             for &item in items {
                                 self.add(Kind::Object, input.text(item), input.file, item);
@@ -102,12 +104,31 @@ impl Vocabulary {
             let mut labels: Vec<(&Box<str>, &Entry)> = map.iter().collect();
             labels.sort_by(|a, b| a.0.cmp(b.0));
             for (label, entry) in labels {
-                let Some((better, better_entry)) = self.more_frequent(kind, label, entry, &by_variant) else { continue };
+                let Some((better, better_entry)) =
+                    self.more_frequent(kind, label, entry, &by_variant)
+                else {
+                    continue;
+                };
                 let (file, span) = entry.places[0];
-                let mut d = Diagnostic::new("F961", file, span, format!("{} `{label}` looks like a variant of `{better}`", kind.noun()))
-                    .with_label(format!("{} use{}", entry.count, if entry.count == 1 { "" } else { "s" }))
-                    .with_note(format!("`{better}` is used {} times", better_entry.count))
-                    .with_help(format!("write `{better}`, unless `{label}` is really another {}", kind.noun()));
+                let mut d = Diagnostic::new(
+                    "F961",
+                    file,
+                    span,
+                    format!(
+                        "{} `{label}` looks like a variant of `{better}`",
+                        kind.noun()
+                    ),
+                )
+                .with_label(format!(
+                    "{} use{}",
+                    entry.count,
+                    if entry.count == 1 { "" } else { "s" }
+                ))
+                .with_note(format!("`{better}` is used {} times", better_entry.count))
+                .with_help(format!(
+                    "write `{better}`, unless `{label}` is really another {}",
+                    kind.noun()
+                ));
                 for &(f, s) in entry.places.iter().skip(1) {
                     d = d.with_secondary(f, s, "also here");
                 }
@@ -127,15 +148,20 @@ impl Vocabulary {
         by_variant: &FxHashMap<String, Vec<&'a str>>,
     ) -> Option<(&'a str, &'a Entry)> {
         let map = &self.labels[kind as usize];
-        let mut candidates: Vec<&str> = plural_forms(label).into_iter().filter_map(|p| map.get_key_value(p.as_str()).map(|(k, _)| &**k)).collect();
-        if label.chars().count() >= 6 {
+        let mut candidates: Vec<&str> = plural_forms(label)
+            .into_iter()
+            .filter_map(|p| map.get_key_value(p.as_str()).map(|(k, _)| &**k))
+            .collect();
+        if label.chars().count() >= 6 && label.len() <= MAX_VARIANT_LENGTH {
             for variant in deletions(label) {
                 if let Some(list) = by_variant.get(&variant) {
                     // One character more or less; substitutions (`batter`/`butter`) are too often two real words.
                     let length = label.chars().count();
                     candidates.extend(list.iter().copied().filter(|c| {
                         let other = c.chars().count();
-                        other >= 6 && other.abs_diff(length) == 1 && strsim::levenshtein(c, label) == 1
+                        other >= 6
+                            && other.abs_diff(length) == 1
+                            && strsim::levenshtein(c, label) == 1
                     }));
                 }
             }
@@ -149,9 +175,16 @@ impl Vocabulary {
     }
 }
 
+/// Labels longer than this get no one-character variants (no real label is that long, and the
+/// variants of a label cost memory quadratic in its length).
+const MAX_VARIANT_LENGTH: usize = 64;
+
 /// The label itself and the label with each single character deleted.
 fn deletions(label: &str) -> Vec<String> {
     let mut out = vec![label.to_string()];
+    if label.len() > MAX_VARIANT_LENGTH {
+        return out;
+    }
     for (i, c) in label.char_indices() {
         let mut s = String::with_capacity(label.len());
         s.push_str(&label[..i]);

@@ -8,7 +8,12 @@ use crate::syntax::ast::*;
 
 /// Adds the units of a parsed file to `network`. Returns, for each syntax unit, the index of the
 /// model unit made from it, or `None` when it lacks a motion, inputs or outputs.
-pub fn lower_file(file: &SyntaxFile, source: &Source, file_id: FileId, network: &mut Network) -> Vec<Option<usize>> {
+pub fn lower_file(
+    file: &SyntaxFile,
+    source: &Source,
+    file_id: FileId,
+    network: &mut Network,
+) -> Vec<Option<usize>> {
     file.units
         .iter()
         .map(|unit| {
@@ -27,25 +32,46 @@ pub fn lower_unit(
     file_id: FileId,
     network: &mut Network,
 ) -> Option<FunctionalUnit> {
-    let [motion_line] = unit.motions.as_slice() else { return None };
-    let LineKind::Motion(motion) = &file.lines[*motion_line].kind else { return None };
+    let [motion_line] = unit.motions.as_slice() else {
+        return None;
+    };
+    let LineKind::Motion(motion) = &file.lines[*motion_line].kind else {
+        return None;
+    };
     let label = motion.label?;
-    let inputs: Vec<UnitObject> = unit.inputs.iter().filter_map(|o| lower_object(file, o, source, network)).collect();
-    let outputs: Vec<UnitObject> = unit.outputs.iter().filter_map(|o| lower_object(file, o, source, network)).collect();
+    let inputs: Vec<UnitObject> = unit
+        .inputs
+        .iter()
+        .filter_map(|o| lower_object(file, o, source, network))
+        .collect();
+    let outputs: Vec<UnitObject> = unit
+        .outputs
+        .iter()
+        .filter_map(|o| lower_object(file, o, source, network))
+        .collect();
     if inputs.is_empty() || outputs.is_empty() {
         return None;
     }
     let times = match &motion.times {
         Times::None | Times::Malformed { .. } => MotionTimes::None,
         Times::Assumed { .. } => MotionTimes::Assumed,
-        Times::Intervals { intervals, .. } => {
-            MotionTimes::Intervals(intervals.iter().map(|(s, e)| (s.seconds, e.seconds)).collect())
-        }
+        Times::Intervals { intervals, .. } => MotionTimes::Intervals(
+            intervals
+                .iter()
+                .map(|(s, e)| (s.seconds, e.seconds))
+                .collect(),
+        ),
     };
     let performer = motion.performer.map(|s| {
-        if source.slice(s).eq_ignore_ascii_case("robot") { Performer::Robot } else { Performer::Human }
+        if source.slice(s).eq_ignore_ascii_case("robot") {
+            Performer::Robot
+        } else {
+            Performer::Human
+        }
     });
-    let rate = motion.rate.and_then(|s| source.slice(s).parse::<f64>().ok());
+    let rate = motion
+        .rate
+        .and_then(|s| source.slice(s).parse::<f64>().ok());
     let motion = Motion {
         label: network.symbols.intern(source.slice(label)),
         composite: motion.composite.is_some(),
@@ -55,27 +81,54 @@ pub fn lower_unit(
         span: file.lines[*motion_line].span,
     };
     let first = unit.inputs.first().map_or(*motion_line, |o| o.line);
-    let last = unit.outputs.last().map_or(*motion_line, |o| *o.states.last().unwrap_or(&o.line));
+    let last = unit
+        .outputs
+        .last()
+        .map_or(*motion_line, |o| *o.states.last().unwrap_or(&o.line));
     let span = file.lines[first].span.cover(file.lines[last].span);
     let line = source.line_col(span.start as usize).0 as u32;
-    Some(FunctionalUnit { inputs, motion, outputs, origin: Origin { file: file_id, span, line } })
+    Some(FunctionalUnit {
+        inputs,
+        motion,
+        outputs,
+        origin: Origin {
+            file: file_id,
+            span,
+            line,
+        },
+    })
 }
 
-fn lower_object(file: &SyntaxFile, object: &ObjectSyntax, source: &Source, network: &mut Network) -> Option<UnitObject> {
-    let LineKind::Object(line) = &file.lines[object.line].kind else { return None };
+fn lower_object(
+    file: &SyntaxFile,
+    object: &ObjectSyntax,
+    source: &Source,
+    network: &mut Network,
+) -> Option<UnitObject> {
+    let LineKind::Object(line) = &file.lines[object.line].kind else {
+        return None;
+    };
     let label = network.symbols.intern(source.slice(line.label?));
     let mut states = Vec::with_capacity(object.states.len());
     for &index in &object.states {
-        let LineKind::State(state) = &file.lines[index].kind else { continue };
+        let LineKind::State(state) = &file.lines[index].kind else {
+            continue;
+        };
         let Some(name) = state.name else { continue };
         let name = network.symbols.intern(source.slice(name));
         states.push(match &state.value {
             None | Some(StateValue::Malformed { .. }) => State::plain(name),
-            Some(StateValue::Object { inner, .. }) => {
-                State { name, relation: super::object::Relation::Object(network.symbols.intern(source.slice(*inner))) }
-            }
+            Some(StateValue::Object { inner, .. }) => State {
+                name,
+                relation: super::object::Relation::Object(
+                    network.symbols.intern(source.slice(*inner)),
+                ),
+            },
             Some(StateValue::Ingredients { items, .. }) => {
-                let items = items.iter().map(|s| network.symbols.intern(source.slice(*s))).collect();
+                let items = items
+                    .iter()
+                    .map(|s| network.symbols.intern(source.slice(*s)))
+                    .collect();
                 State::ingredients(name, items)
             }
         });
@@ -90,5 +143,11 @@ fn lower_object(file: &SyntaxFile, object: &ObjectSyntax, source: &Source, netwo
     let category = line.category.and_then(|s| source.slice(s).parse().ok());
     let end = object.states.last().map_or(object.line, |&s| s);
     let span: Span = file.lines[object.line].span.cover(file.lines[end].span);
-    Some(UnitObject { object: id, moves, category, goal: line.goal.is_some(), span })
+    Some(UnitObject {
+        object: id,
+        moves,
+        category,
+        goal: line.goal.is_some(),
+        span,
+    })
 }

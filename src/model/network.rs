@@ -53,6 +53,9 @@ impl Network {
                 }
             }
         }
-        NetworkIndex { producers, consumers }
+        NetworkIndex {
+            producers,
+            consumers,
+        }
     }
 }

@@ -23,14 +23,20 @@ pub struct State {
 
 impl State {
     pub fn plain(name: Symbol) -> State {
-        State { name, relation: Relation::None }
+        State {
+            name,
+            relation: Relation::None,
+        }
     }
 
     /// Ingredients are sorted and deduplicated, so `{b,a,a}` equals `{a,b}`.
     pub fn ingredients(name: Symbol, mut items: Vec<Symbol>) -> State {
         items.sort_unstable();
         items.dedup();
-        State { name, relation: Relation::Ingredients(items.into_boxed_slice()) }
+        State {
+            name,
+            relation: Relation::Ingredients(items.into_boxed_slice()),
+        }
     }
 }
 
@@ -46,12 +52,18 @@ impl Object {
     pub fn new(label: Symbol, mut states: Vec<State>) -> Object {
         states.sort_unstable();
         states.dedup();
-        Object { label, states: states.into_boxed_slice() }
+        Object {
+            label,
+            states: states.into_boxed_slice(),
+        }
     }
 
     /// Whether every state of `other` is one of this object's states (same label assumed).
     pub fn has_states_of(&self, other: &Object) -> bool {
-        other.states.iter().all(|s| self.states.binary_search(s).is_ok())
+        other
+            .states
+            .iter()
+            .all(|s| self.states.binary_search(s).is_ok())
     }
 }
 
@@ -93,7 +105,10 @@ impl ObjectTable {
     }
 
     pub fn iter(&self) -> impl Iterator<Item = (ObjectId, &Object)> {
-        self.objects.iter().enumerate().map(|(i, o)| (ObjectId(i as u32), o))
+        self.objects
+            .iter()
+            .enumerate()
+            .map(|(i, o)| (ObjectId(i as u32), o))
     }
 }
 
@@ -117,7 +132,11 @@ pub fn describe_object(object: &Object, symbols: &Interner) -> String {
     if object.states.is_empty() {
         return label.to_string();
     }
-    let mut states: Vec<String> = object.states.iter().map(|s| describe_state(s, symbols)).collect();
+    let mut states: Vec<String> = object
+        .states
+        .iter()
+        .map(|s| describe_state(s, symbols))
+        .collect();
     states.sort_unstable();
     format!("{label} ({})", states.join(", "))
 }

@@ -83,7 +83,11 @@ impl FunctionalUnit {
         let mut outputs: Vec<ObjectId> = self.outputs.iter().map(|o| map(o.object)).collect();
         inputs.sort_unstable();
         outputs.sort_unstable();
-        UnitKey { motion: self.motion.label, inputs: inputs.into(), outputs: outputs.into() }
+        UnitKey {
+            motion: self.motion.label,
+            inputs: inputs.into(),
+            outputs: outputs.into(),
+        }
     }
 
     pub fn input_ids(&self) -> impl Iterator<Item = ObjectId> + '_ {

@@ -13,12 +13,20 @@ fn to_codespan(d: &Diagnostic) -> cs::Diagnostic<FileId> {
         Severity::Info => cs::Severity::Note,
     };
     let mut labels = vec![cs::Label::primary(d.file, d.span.range()).with_message(&d.label)];
-    labels.extend(d.secondary.iter().map(|l| cs::Label::secondary(l.file, l.span.range()).with_message(&l.message)));
+    labels.extend(
+        d.secondary
+            .iter()
+            .map(|l| cs::Label::secondary(l.file, l.span.range()).with_message(&l.message)),
+    );
     let mut notes: Vec<String> = d.notes.iter().map(|n| format!("note: {n}")).collect();
     if let Some(help) = &d.help {
         notes.push(format!("help: {help}"));
     }
-    cs::Diagnostic::new(severity).with_code(d.code).with_message(&d.message).with_labels(labels).with_notes(notes)
+    cs::Diagnostic::new(severity)
+        .with_code(d.code)
+        .with_message(&d.message)
+        .with_labels(labels)
+        .with_notes(notes)
 }
 
 /// Writes diagnostics as rustc does: the code, the message, the line with the columns
@@ -30,14 +38,21 @@ pub fn write_diagnostics(
 ) -> io::Result<()> {
     let config = Config::default();
     for d in diagnostics {
-        term::emit_to_write_style(out, &config, db, &to_codespan(d)).map_err(|e| io::Error::other(e.to_string()))?;
+        term::emit_to_write_style(out, &config, db, &to_codespan(d))
+            .map_err(|e| io::Error::other(e.to_string()))?;
     }
     Ok(())
 }
 
 /// The closing line of a lint run.
 pub fn summary_line(summary: &Summary) -> String {
-    let plural = |n: usize, word: &str| if n == 1 { format!("{n} {word}") } else { format!("{n} {word}s") };
+    let plural = |n: usize, word: &str| {
+        if n == 1 {
+            format!("{n} {word}")
+        } else {
+            format!("{n} {word}s")
+        }
+    };
     let mut line = format!(
         "{} checked: {}, {}",
         plural(summary.files, "file"),

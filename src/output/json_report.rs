@@ -54,8 +54,15 @@ pub fn report<'a>(db: &'a SourceDb, diagnostics: &'a [Diagnostic], summary: Summ
             }
         })
         .collect();
-    let summary = SummaryRecord { files: summary.files, errors: summary.errors, warnings: summary.warnings };
-    Report { diagnostics, summary }
+    let summary = SummaryRecord {
+        files: summary.files,
+        errors: summary.errors,
+        warnings: summary.warnings,
+    };
+    Report {
+        diagnostics,
+        summary,
+    }
 }
 
 pub fn to_string(db: &SourceDb, diagnostics: &[Diagnostic], summary: Summary) -> String {

@@ -28,7 +28,13 @@ pub fn write_unit(out: &mut String, unit: &FunctionalUnit, network: &Network, co
                 let _ = write!(out, "{},{}", clock(*s), clock(*e));
             } else {
                 for (i, (s, e)) in list.iter().enumerate() {
-                    let _ = write!(out, "{}{}-{}", if i == 0 { "" } else { "," }, clock(*s), clock(*e));
+                    let _ = write!(
+                        out,
+                        "{}{}-{}",
+                        if i == 0 { "" } else { "," },
+                        clock(*s),
+                        clock(*e)
+                    );
                 }
             }
             out.push('>');

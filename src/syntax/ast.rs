@@ -46,7 +46,10 @@ pub struct Field {
 pub enum LineKind {
     Blank,
     /// `# ...`; `key` is set for `# Key: value` lines such as `# Source:`.
-    Comment { key: Option<Span>, value: Span },
+    Comment {
+        key: Option<Span>,
+        value: Span,
+    },
     /// `//`
     Separator,
     Object(ObjectLine),
@@ -131,7 +134,11 @@ pub enum Times {
     None,
     /// `<Assumed>` or `Assumed⇥Assumed`; `spans` are the words as written (case is checked).
     Assumed { style: TimeStyle, spans: Vec<Span> },
-    Intervals { style: TimeStyle, intervals: Vec<(Time, Time)>, span: Span },
+    Intervals {
+        style: TimeStyle,
+        intervals: Vec<(Time, Time)>,
+        span: Span,
+    },
     /// Unreadable times; the parser reported why.
     Malformed { span: Span },
 }
@@ -164,6 +171,9 @@ pub struct UnitSyntax {
 
 impl UnitSyntax {
     pub fn is_empty(&self) -> bool {
-        self.inputs.is_empty() && self.motions.is_empty() && self.outputs.is_empty() && self.orphan_states.is_empty()
+        self.inputs.is_empty()
+            && self.motions.is_empty()
+            && self.outputs.is_empty()
+            && self.orphan_states.is_empty()
     }
 }

@@ -64,7 +64,10 @@ mod tests {
     #[test]
     fn line_tokens_cover_the_input() {
         let text = "O\tmixing bowl\t1\r\nS\tempty\n\r//";
-        let tokens: Vec<_> = LineToken::lexer(text).spanned().map(|(t, s)| (t.unwrap(), &text[s])).collect();
+        let tokens: Vec<_> = LineToken::lexer(text)
+            .spanned()
+            .map(|(t, s)| (t.unwrap(), &text[s]))
+            .collect();
         assert_eq!(
             tokens,
             vec![
@@ -88,7 +91,9 @@ mod tests {
 
     #[test]
     fn time_tokens() {
-        let tokens: Vec<_> = TimeToken::lexer("<0:10-1:02:03,Assumed>").map(|t| t.unwrap()).collect();
+        let tokens: Vec<_> = TimeToken::lexer("<0:10-1:02:03,Assumed>")
+            .map(|t| t.unwrap())
+            .collect();
         use TimeToken::*;
         assert_eq!(tokens, vec![Open, Clock, Dash, Clock, Comma, Word, Close]);
     }

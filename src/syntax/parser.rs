@@ -17,7 +17,11 @@ pub struct Parsed {
 
 /// Parses FOON text. Never panics; every problem is a diagnostic.
 pub fn parse(source: &Source, file_id: FileId) -> Parsed {
-    let mut parser = Parser { source, file_id, diagnostics: Vec::new() };
+    let mut parser = Parser {
+        source,
+        file_id,
+        diagnostics: Vec::new(),
+    };
     for &span in &source.invalid_utf8 {
         parser.diagnostics.push(
             Diagnostic::new("F108", file_id, span, "invalid UTF-8")
@@ -27,7 +31,10 @@ pub fn parse(source: &Source, file_id: FileId) -> Parsed {
         );
     }
     let file = parser.file();
-    Parsed { file, diagnostics: parser.diagnostics }
+    Parsed {
+        file,
+        diagnostics: parser.diagnostics,
+    }
 }
 
 struct Parser<'a> {
@@ -43,8 +50,14 @@ impl<'a> Parser<'a> {
         self.source.slice(span)
     }
 
-    fn report(&mut self, code: &'static str, span: Span, message: impl Into<String>) -> &mut Diagnostic {
-        self.diagnostics.push(Diagnostic::new(code, self.file_id, span, message));
+    fn report(
+        &mut self,
+        code: &'static str,
+        span: Span,
+        message: impl Into<String>,
+    ) -> &mut Diagnostic {
+        self.diagnostics
+            .push(Diagnostic::new(code, self.file_id, span, message));
         self.diagnostics.last_mut().expect("just pushed")
     }
 
@@ -83,12 +96,27 @@ impl<'a> Parser<'a> {
         self.check_control_characters(tokens);
         let first_text = tokens.iter().find(|(t, _)| *t != LineToken::Spaces);
         let Some(&(_, first)) = first_text else {
-            return Line { span, newline, separator: Separator::Tabs, fields: Vec::new(), kind: LineKind::Blank };
+            return Line {
+                span,
+                newline,
+                separator: Separator::Tabs,
+                fields: Vec::new(),
+                kind: LineKind::Blank,
+            };
         };
         if self.text(first).starts_with('#') {
             let content = Span::new(first.start as usize, trimmed_end(tokens, span));
             let kind = self.comment(content);
-            return Line { span, newline, separator: Separator::Tabs, fields: vec![Field { span: content, raw: span }], kind };
+            return Line {
+                span,
+                newline,
+                separator: Separator::Tabs,
+                fields: vec![Field {
+                    span: content,
+                    raw: span,
+                }],
+                kind,
+            };
         }
         let (fields, separator) = split_fields(self.source, span, tokens);
         if separator == Separator::Spaces {
@@ -98,7 +126,13 @@ impl<'a> Parser<'a> {
                 .set_help("replace each run of spaces between fields with a single TAB");
         }
         let kind = self.kind(&fields);
-        Line { span, newline, separator, fields, kind }
+        Line {
+            span,
+            newline,
+            separator,
+            fields,
+            kind,
+        }
     }
 
     fn check_control_characters(&mut self, tokens: &Tokens) {
@@ -130,16 +164,24 @@ impl<'a> Parser<'a> {
         let body_start = span.start as usize + (text.len() - body.len());
         if let Some(colon) = body.find(':') {
             let key = &body[..colon];
-            if !key.is_empty() && key.chars().all(|c| c.is_alphanumeric() || c == ' ' || c == '_' || c == '-') {
+            if !key.is_empty()
+                && key
+                    .chars()
+                    .all(|c| c.is_alphanumeric() || c == ' ' || c == '_' || c == '-')
+            {
                 let value_text = &body[colon + 1..];
-                let value_start = body_start + colon + 1 + (value_text.len() - value_text.trim_start().len());
+                let value_start =
+                    body_start + colon + 1 + (value_text.len() - value_text.trim_start().len());
                 return LineKind::Comment {
                     key: Some(Span::new(body_start, body_start + colon)),
                     value: Span::new(value_start, span.end as usize),
                 };
             }
         }
-        LineKind::Comment { key: None, value: Span::new(body_start, span.end as usize) }
+        LineKind::Comment {
+            key: None,
+            value: Span::new(body_start, span.end as usize),
+        }
     }
 
     fn kind(&mut self, fields: &[Field]) -> LineKind {
@@ -168,7 +210,11 @@ impl<'a> Parser<'a> {
         let tag_like = digits.bytes().all(|b| b.is_ascii_digit());
         if !(tag_like && matches!(letter, 'O' | 'S' | 'M')) {
             let diagnostic = self
-                .report("F101", tag_span, format!("unknown line tag `{}`", truncate(tag_text, 40)))
+                .report(
+                    "F101",
+                    tag_span,
+                    format!("unknown line tag `{}`", truncate(tag_text, 40)),
+                )
                 .set_label("expected `O`, `S`, `M`, `//` or `#`");
             if tag_like && matches!(letter, 'o' | 's' | 'm') {
                 let fixed = format!("{}{}", letter.to_ascii_uppercase(), digits);
@@ -191,7 +237,10 @@ impl<'a> Parser<'a> {
                 }
             }
         };
-        let tag = Tag { span: tag_span, number };
+        let tag = Tag {
+            span: tag_span,
+            number,
+        };
         match letter {
             'O' => LineKind::Object(self.object(tag, fields)),
             'S' => LineKind::State(self.state(tag, fields)),
@@ -204,8 +253,12 @@ impl<'a> Parser<'a> {
         match fields.get(1) {
             None => {
                 let at = Span::new(tag.span.end as usize, tag.span.end as usize);
-                self.report("F102", tag.span.cover(at), format!("{what} line has no label"))
-                    .set_label(format!("expected a TAB and the {what}'s label after this"));
+                self.report(
+                    "F102",
+                    tag.span.cover(at),
+                    format!("{what} line has no label"),
+                )
+                .set_label(format!("expected a TAB and the {what}'s label after this"));
                 None
             }
             Some(field) if field.span.is_empty() => {
@@ -226,16 +279,34 @@ impl<'a> Parser<'a> {
             if let Some(head) = text.strip_suffix(" 0").or_else(|| text.strip_suffix(" 1")) {
                 let head = head.trim_end();
                 if !head.is_empty() {
-                    self.report("F702", span.sub(head.len(), text.len() - 1), "space instead of a TAB before the moves flag")
-                        .set_label("a TAB belongs here")
-                        .set_help(format!("{}⇥{}", head, &text[text.len() - 1..]));
+                    self.report(
+                        "F702",
+                        span.sub(head.len(), text.len() - 1),
+                        "space instead of a TAB before the moves flag",
+                    )
+                    .set_label("a TAB belongs here")
+                    .set_help(format!("{}⇥{}", head, &text[text.len() - 1..]));
                     label = Some(span.sub(0, head.len()));
                     let flag = Some(span.sub(text.len() - 1, text.len()));
-                    return ObjectLine { tag, label, flag, category: None, goal: None, extra: Vec::new() };
+                    return ObjectLine {
+                        tag,
+                        label,
+                        flag,
+                        category: None,
+                        goal: None,
+                        extra: Vec::new(),
+                    };
                 }
             }
         }
-        let mut line = ObjectLine { tag, label, flag: None, category: None, goal: None, extra: Vec::new() };
+        let mut line = ObjectLine {
+            tag,
+            label,
+            flag: None,
+            category: None,
+            goal: None,
+            extra: Vec::new(),
+        };
         // Empty fields (a trailing or doubled TAB) are style, reported by the linter; they do not
         // shift the positions of the fields after them.
         let present = fields.iter().skip(2).filter(|f| !f.span.is_empty());
@@ -259,18 +330,36 @@ impl<'a> Parser<'a> {
 
     fn state(&mut self, tag: Tag, fields: &[Field]) -> StateLine {
         let mut name = self.label(tag, fields, "state");
-        let mut line = StateLine { tag, name, value: None, extra: Vec::new() };
+        let mut line = StateLine {
+            tag,
+            name,
+            value: None,
+            extra: Vec::new(),
+        };
         let has_more = fields.iter().skip(2).any(|f| !f.span.is_empty());
         // `S⇥under [cooking pan]`: a space where the TAB before the related value belongs.
         if let (Some(span), false) = (name, has_more) {
             let text = self.text(span);
-            if let Some(at) = text.find([' ']).filter(|_| text.contains(" [") || text.contains(" {")) {
-                let bracket = text.find(" [").into_iter().chain(text.find(" {")).min().unwrap_or(at) + 1;
+            if let Some(at) = text
+                .find([' '])
+                .filter(|_| text.contains(" [") || text.contains(" {"))
+            {
+                let bracket = text
+                    .find(" [")
+                    .into_iter()
+                    .chain(text.find(" {"))
+                    .min()
+                    .unwrap_or(at)
+                    + 1;
                 let head = text[..bracket].trim_end();
                 if !head.is_empty() {
-                    self.report("F702", span.sub(head.len(), bracket), "space instead of a TAB before the related value")
-                        .set_label("a TAB belongs here")
-                        .set_help(format!("{}⇥{}", head, &text[bracket..]));
+                    self.report(
+                        "F702",
+                        span.sub(head.len(), bracket),
+                        "space instead of a TAB before the related value",
+                    )
+                    .set_label("a TAB belongs here")
+                    .set_help(format!("{}⇥{}", head, &text[bracket..]));
                     name = Some(span.sub(0, head.len()));
                     line.name = name;
                     line.value = Some(self.state_value(span.sub(bracket, text.len())));
@@ -302,7 +391,11 @@ impl<'a> Parser<'a> {
             _ => {
                 self.report("F103", span, "malformed related value")
                     .set_label("expected `[object]` or `{ingredient,...}`")
-                    .set_help(format!("if `{}` is an object, write `[{}]`", truncate(text, 40), truncate(text, 40)));
+                    .set_help(format!(
+                        "if `{}` is an object, write `[{}]`",
+                        truncate(text, 40),
+                        truncate(text, 40)
+                    ));
                 return StateValue::Malformed { span };
             }
         };
@@ -328,10 +421,18 @@ impl<'a> Parser<'a> {
                 }
                 Ok(ValueToken::Comma) if !is_object => {
                     if comma_expected_item {
-                        let label = if items.is_empty() { "comma before the first ingredient" } else { "two commas in a row" };
-                        self.report("F106", span.sub(r.start, r.end), "stray comma in ingredient list")
-                            .set_label(label)
-                            .set_help("remove the comma");
+                        let label = if items.is_empty() {
+                            "comma before the first ingredient"
+                        } else {
+                            "two commas in a row"
+                        };
+                        self.report(
+                            "F106",
+                            span.sub(r.start, r.end),
+                            "stray comma in ingredient list",
+                        )
+                        .set_label(label)
+                        .set_help("remove the comma");
                     }
                     comma_expected_item = true;
                 }
@@ -341,8 +442,12 @@ impl<'a> Parser<'a> {
                 }
                 Ok(ValueToken::Comma) => {} // commas inside `[..]` are part of the label
                 _ => {
-                    self.report("F103", span.sub(r.start, r.end), format!("unexpected `{}` in related value", &text[r.clone()]))
-                        .set_label("brackets do not nest");
+                    self.report(
+                        "F103",
+                        span.sub(r.start, r.end),
+                        format!("unexpected `{}` in related value", &text[r.clone()]),
+                    )
+                    .set_label("brackets do not nest");
                     malformed = true;
                 }
             }
@@ -350,32 +455,63 @@ impl<'a> Parser<'a> {
         let _ = item_start;
         let Some(close) = closed_at else {
             let end = span.len();
-            self.report("F104", span, format!("unclosed `{}`", if is_object { '[' } else { '{' }))
-                .set_label(format!("expected `{close_char}` at the end"))
-                .set_help(format!("write `{}{close_char}`", truncate(text, 60)));
+            self.report(
+                "F104",
+                span,
+                format!("unclosed `{}`", if is_object { '[' } else { '{' }),
+            )
+            .set_label(format!("expected `{close_char}` at the end"))
+            .set_help(format!("write `{}{close_char}`", truncate(text, 60)));
             return self.value_node(span, is_object, items, end, malformed);
         };
         if close < text.len() {
-            self.report("F103", span.sub(close, text.len()), "text after the closing bracket")
-                .set_label("nothing may follow the related value")
-                .set_help("remove it, or move it inside the brackets");
+            self.report(
+                "F103",
+                span.sub(close, text.len()),
+                "text after the closing bracket",
+            )
+            .set_label("nothing may follow the related value")
+            .set_help("remove it, or move it inside the brackets");
         }
         if !is_object && comma_expected_item && !items.is_empty() {
             let comma = text[..close].rfind(',').unwrap_or(0);
-            self.report("F106", span.sub(comma, comma + 1), "stray comma in ingredient list")
-                .set_label("comma after the last ingredient")
-                .set_help("remove the comma");
+            self.report(
+                "F106",
+                span.sub(comma, comma + 1),
+                "stray comma in ingredient list",
+            )
+            .set_label("comma after the last ingredient")
+            .set_help("remove the comma");
         }
         if items.is_empty() {
-            self.report("F105", span, if is_object { "empty `[]`" } else { "empty `{}`" })
-                .set_label(if is_object { "no related object" } else { "no ingredients" })
-                .set_help("name what goes inside, or delete the value");
+            self.report(
+                "F105",
+                span,
+                if is_object {
+                    "empty `[]`"
+                } else {
+                    "empty `{}`"
+                },
+            )
+            .set_label(if is_object {
+                "no related object"
+            } else {
+                "no ingredients"
+            })
+            .set_help("name what goes inside, or delete the value");
             return StateValue::Malformed { span };
         }
         self.value_node(span, is_object, items, close, malformed)
     }
 
-    fn value_node(&mut self, span: Span, is_object: bool, items: Vec<Span>, _close: usize, malformed: bool) -> StateValue {
+    fn value_node(
+        &mut self,
+        span: Span,
+        is_object: bool,
+        items: Vec<Span>,
+        _close: usize,
+        malformed: bool,
+    ) -> StateValue {
         if malformed || items.is_empty() {
             return StateValue::Malformed { span };
         }
@@ -397,13 +533,27 @@ impl<'a> Parser<'a> {
                 let base = base.trim_end();
                 label = Some(span.sub(0, base.len()));
                 if base.is_empty() {
-                    self.report("F107", span, "empty motion label").set_label("only `*`");
+                    self.report("F107", span, "empty motion label")
+                        .set_label("only `*`");
                     label = None;
                 }
             }
         }
-        let rest: Vec<Span> = fields.iter().skip(2).filter(|f| !f.span.is_empty()).map(|f| f.span).collect();
-        let mut line = MotionLine { tag, label, composite, times: Times::None, performer: None, rate: None, extra: Vec::new() };
+        let rest: Vec<Span> = fields
+            .iter()
+            .skip(2)
+            .filter(|f| !f.span.is_empty())
+            .map(|f| f.span)
+            .collect();
+        let mut line = MotionLine {
+            tag,
+            label,
+            composite,
+            times: Times::None,
+            performer: None,
+            rate: None,
+            extra: Vec::new(),
+        };
         let mut next = 0;
         if let Some(&first) = rest.first() {
             let text = self.text(first);
@@ -411,7 +561,10 @@ impl<'a> Parser<'a> {
                 line.times = self.angle_times(first);
                 next = 1;
             } else if !is_performer(text) {
-                let second = rest.get(1).copied().filter(|s| !is_performer(self.text(*s)));
+                let second = rest
+                    .get(1)
+                    .copied()
+                    .filter(|s| !is_performer(self.text(*s)));
                 line.times = self.field_times(first, second);
                 next = if second.is_some() { 2 } else { 1 };
             }
@@ -420,7 +573,9 @@ impl<'a> Parser<'a> {
             let text = self.text(span);
             if line.performer.is_none() && line.rate.is_none() && is_performer(text) {
                 line.performer = Some(span);
-            } else if line.rate.is_none() && (line.performer.is_some() || text.parse::<f64>().is_ok()) {
+            } else if line.rate.is_none()
+                && (line.performer.is_some() || text.parse::<f64>().is_ok())
+            {
                 line.rate = Some(span);
             } else {
                 line.extra.push(span);
@@ -474,9 +629,14 @@ impl<'a> Parser<'a> {
         // `<Assumed>`
         if parts.len() == 1 && parts[0].len() == 1 && parts[0][0].0 == TimeToken::Word {
             let word = parts[0][0].1;
-            return self.assumed(TimeStyle::Angle, vec![word]).unwrap_or(Times::Malformed { span });
+            return self
+                .assumed(TimeStyle::Angle, vec![word])
+                .unwrap_or(Times::Malformed { span });
         }
-        let dashed = parts.iter().filter(|p| p.iter().any(|(t, _)| *t == TimeToken::Dash)).count();
+        let dashed = parts
+            .iter()
+            .filter(|p| p.iter().any(|(t, _)| *t == TimeToken::Dash))
+            .count();
         let mut intervals = Vec::new();
         if dashed == 0 && parts.len() == 2 {
             let start = self.time(&parts[0], span);
@@ -487,7 +647,10 @@ impl<'a> Parser<'a> {
             }
         } else if dashed == parts.len() {
             for part in &parts {
-                let dash = part.iter().position(|(t, _)| *t == TimeToken::Dash).expect("counted");
+                let dash = part
+                    .iter()
+                    .position(|(t, _)| *t == TimeToken::Dash)
+                    .expect("counted");
                 let start = self.time(&part[..dash], span);
                 let end = self.time(&part[dash + 1..], span);
                 match (start, end) {
@@ -498,17 +661,24 @@ impl<'a> Parser<'a> {
         } else {
             self.report("F302", span, "malformed time")
                 .set_label("expected `<start,end>` or `<start-end,...>`")
-                .add_note("a single interval is `<m:ss,m:ss>`; several are `<m:ss-m:ss,m:ss-m:ss>`");
+                .add_note(
+                    "a single interval is `<m:ss,m:ss>`; several are `<m:ss-m:ss,m:ss-m:ss>`",
+                );
             return Times::Malformed { span };
         }
-        Times::Intervals { style: TimeStyle::Angle, intervals, span }
+        Times::Intervals {
+            style: TimeStyle::Angle,
+            intervals,
+            span,
+        }
     }
 
     /// `start⇥end` or `Assumed⇥Assumed`, the indexed dialect.
     fn field_times(&mut self, first: Span, second: Option<Span>) -> Times {
         let whole = second.map_or(first, |s| first.cover(s));
         let first_tokens = self.time_tokens(first);
-        let is_word = |tokens: &[(TimeToken, Span)]| tokens.len() == 1 && tokens[0].0 == TimeToken::Word;
+        let is_word =
+            |tokens: &[(TimeToken, Span)]| tokens.len() == 1 && tokens[0].0 == TimeToken::Word;
         let Some(second) = second else {
             if is_word(&first_tokens) {
                 // A lone `Assumed` (or a misspelling): accept the word, the end is missing.
@@ -524,12 +694,18 @@ impl<'a> Parser<'a> {
         };
         let second_tokens = self.time_tokens(second);
         if is_word(&first_tokens) && is_word(&second_tokens) {
-            return self.assumed(TimeStyle::Fields, vec![first, second]).unwrap_or(Times::Malformed { span: whole });
+            return self
+                .assumed(TimeStyle::Fields, vec![first, second])
+                .unwrap_or(Times::Malformed { span: whole });
         }
         let start = self.time(&first_tokens, first);
         let end = self.time(&second_tokens, second);
         match (start, end) {
-            (Some(s), Some(e)) => Times::Intervals { style: TimeStyle::Fields, intervals: vec![(s, e)], span: whole },
+            (Some(s), Some(e)) => Times::Intervals {
+                style: TimeStyle::Fields,
+                intervals: vec![(s, e)],
+                span: whole,
+            },
             _ => Times::Malformed { span: whole },
         }
     }
@@ -554,11 +730,18 @@ impl<'a> Parser<'a> {
         for &span in &spans {
             let word = self.text(span);
             if !word.eq_ignore_ascii_case("assumed") {
-                let d = self.report("F302", span, format!("malformed time `{}`", truncate(word, 40))).set_label("not a time");
+                let d = self
+                    .report(
+                        "F302",
+                        span,
+                        format!("malformed time `{}`", truncate(word, 40)),
+                    )
+                    .set_label("not a time");
                 if strsim_close(word, "assumed") {
                     d.help = Some("did you mean `Assumed`?".into());
                 } else {
-                    d.notes.push("a time is `m:ss` or `h:mm:ss`, or the word `Assumed`".into());
+                    d.notes
+                        .push("a time is `m:ss` or `h:mm:ss`, or the word `Assumed`".into());
                 }
                 return None;
             }
@@ -574,9 +757,16 @@ impl<'a> Parser<'a> {
                 _ => within,
             };
             let source = self.source;
-            let d = self.report("F302", at, "malformed time").set_label("expected `m:ss` or `h:mm:ss`");
-            if tokens.iter().any(|(t, s)| *t == TimeToken::Word && source.slice(*s).eq_ignore_ascii_case("assumed")) {
-                d.notes.push("`Assumed` stands for the whole time field: `<Assumed>` or `Assumed⇥Assumed`".into());
+            let d = self
+                .report("F302", at, "malformed time")
+                .set_label("expected `m:ss` or `h:mm:ss`");
+            if tokens.iter().any(|(t, s)| {
+                *t == TimeToken::Word && source.slice(*s).eq_ignore_ascii_case("assumed")
+            }) {
+                d.notes.push(
+                    "`Assumed` stands for the whole time field: `<Assumed>` or `Assumed⇥Assumed`"
+                        .into(),
+                );
             }
             return None;
         };
@@ -584,8 +774,16 @@ impl<'a> Parser<'a> {
         let numbers: Vec<Option<u32>> = text.split(':').map(|n| n.parse::<u32>().ok()).collect();
         let valid_parts = numbers.len() == 2 || numbers.len() == 3;
         let bounded = numbers.iter().skip(1).all(|n| n.is_some_and(|n| n < 60));
-        if !valid_parts || !bounded || numbers.iter().any(Option::is_none) || numbers[0].is_none_or(|n| n > 100_000) {
-            let d = self.report("F302", *span, format!("malformed time `{}`", truncate(text, 40)));
+        if !valid_parts
+            || !bounded
+            || numbers.iter().any(Option::is_none)
+            || numbers[0].is_none_or(|n| n > 100_000)
+        {
+            let d = self.report(
+                "F302",
+                *span,
+                format!("malformed time `{}`", truncate(text, 40)),
+            );
             if !valid_parts {
                 d.label = "expected `m:ss` or `h:mm:ss`".into();
             } else {
@@ -593,8 +791,14 @@ impl<'a> Parser<'a> {
             }
             return None;
         }
-        let seconds = numbers.iter().fold(0u32, |acc, n| acc * 60 + n.expect("checked"));
-        Some(Time { span: *span, seconds, parts: numbers.len() as u8 })
+        let seconds = numbers
+            .iter()
+            .fold(0u32, |acc, n| acc * 60 + n.expect("checked"));
+        Some(Time {
+            span: *span,
+            seconds,
+            parts: numbers.len() as u8,
+        })
     }
 }
 
@@ -632,16 +836,21 @@ fn split_fields(source: &Source, line: Span, tokens: &Tokens) -> (Vec<Field>, Se
     let mut raw_start = line.start as usize;
     let mut text_span: Option<Span> = None;
     let mut used_spaces = false;
-    let push = |fields: &mut Vec<Field>, raw_start: usize, raw_end: usize, text_span: Option<Span>| {
-        let span = text_span.unwrap_or(Span::new(raw_start, raw_start));
-        fields.push(Field { span, raw: Span::new(raw_start, raw_end) });
-    };
+    let push =
+        |fields: &mut Vec<Field>, raw_start: usize, raw_end: usize, text_span: Option<Span>| {
+            let span = text_span.unwrap_or(Span::new(raw_start, raw_start));
+            fields.push(Field {
+                span,
+                raw: Span::new(raw_start, raw_end),
+            });
+        };
     for (index, &(token, span)) in tokens.iter().enumerate() {
         let is_separator = match token {
             LineToken::Tab => true,
             LineToken::Spaces if !has_tab => {
                 let between_text = text_span.is_some() && index + 1 < tokens.len();
-                let after_tag = fields.is_empty() && text_span.is_some_and(|s| is_tag(source.slice(s)));
+                let after_tag =
+                    fields.is_empty() && text_span.is_some_and(|s| is_tag(source.slice(s)));
                 between_text && (span.len() >= 2 || after_tag)
             }
             _ => false,
@@ -658,7 +867,14 @@ fn split_fields(source: &Source, line: Span, tokens: &Tokens) -> (Vec<Field>, Se
         }
     }
     push(&mut fields, raw_start, line.end as usize, text_span);
-    (fields, if used_spaces { Separator::Spaces } else { Separator::Tabs })
+    (
+        fields,
+        if used_spaces {
+            Separator::Spaces
+        } else {
+            Separator::Tabs
+        },
+    )
 }
 
 fn is_tag(text: &str) -> bool {
@@ -679,7 +895,10 @@ fn group_units(lines: &[Line]) -> Vec<UnitSyntax> {
                 unit.first_line = index + 1;
             }
             LineKind::Object(_) => {
-                let object = ObjectSyntax { line: index, states: Vec::new() };
+                let object = ObjectSyntax {
+                    line: index,
+                    states: Vec::new(),
+                };
                 if unit.motions.is_empty() {
                     unit.inputs.push(object);
                 } else {
@@ -687,7 +906,11 @@ fn group_units(lines: &[Line]) -> Vec<UnitSyntax> {
                 }
             }
             LineKind::State(_) => {
-                let owner = if unit.motions.is_empty() { unit.inputs.last_mut() } else { unit.outputs.last_mut() };
+                let owner = if unit.motions.is_empty() {
+                    unit.inputs.last_mut()
+                } else {
+                    unit.outputs.last_mut()
+                };
                 match owner {
                     Some(object) => object.states.push(index),
                     None => unit.orphan_states.push(index),

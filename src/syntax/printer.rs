@@ -93,7 +93,12 @@ fn format_line(out: &mut String, line: &Line, source: &Source) {
                     } else {
                         for (i, (start, end)) in intervals.iter().enumerate() {
                             let comma = if i == 0 { "" } else { "," };
-                            let _ = write!(out, "{comma}{}-{}", clock(start.seconds), clock(end.seconds));
+                            let _ = write!(
+                                out,
+                                "{comma}{}-{}",
+                                clock(start.seconds),
+                                clock(end.seconds)
+                            );
                         }
                     }
                     out.push('>');
@@ -126,5 +131,9 @@ fn field(out: &mut String, value: Option<&str>) {
 /// `m:ss` below an hour, `h:mm:ss` from one hour on.
 pub fn clock(seconds: u32) -> String {
     let (h, m, s) = (seconds / 3600, seconds / 60 % 60, seconds % 60);
-    if h > 0 { format!("{h}:{m:02}:{s:02}") } else { format!("{m}:{s:02}") }
+    if h > 0 {
+        format!("{h}:{m:02}:{s:02}")
+    } else {
+        format!("{m}:{s:02}")
+    }
 }
