@@ -13,7 +13,11 @@ fn foon() -> Command {
 
 fn merge(args: &[&str]) -> (String, String, i32) {
     let out = foon().arg("merge").args(args).output().expect("runs");
-    (String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap(), out.status.code().unwrap_or(-1))
+    (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+        out.status.code().unwrap_or(-1),
+    )
 }
 
 #[test]
@@ -21,16 +25,29 @@ fn merging_the_examples_removes_shared_steps() {
     let (text, stderr, code) = merge(&["subgraphs"]);
     assert_eq!(code, 0, "{stderr}");
     assert!(stderr.contains("11 files"), "{stderr}");
-    assert!(stderr.contains("skipped: subgraphs/kitchen.json"), "{stderr}");
+    assert!(
+        stderr.contains("skipped: subgraphs/kitchen.json"),
+        "{stderr}"
+    );
     let units = text.matches("\n//\n").count();
     let read: usize = std::fs::read_dir("subgraphs")
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "txt"))
-        .map(|p| std::fs::read_to_string(p).unwrap().lines().filter(|l| *l == "//").count() - 1)
+        .map(|p| {
+            std::fs::read_to_string(p)
+                .unwrap()
+                .lines()
+                .filter(|l| *l == "//")
+                .count()
+                - 1
+        })
         .sum();
     assert!(units < read, "{units} distinct of {read}");
-    assert!(stderr.contains(&format!("{read} units read, {units} distinct")), "{stderr}");
+    assert!(
+        stderr.contains(&format!("{read} units read, {units} distinct")),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -43,16 +60,20 @@ fn merge_is_idempotent() {
     let (_, err, code) = merge(&[once.to_str().unwrap(), "-o", twice.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("0 duplicates removed"), "{err}");
-    assert_eq!(std::fs::read_to_string(&once).unwrap(), std::fs::read_to_string(&twice).unwrap());
+    assert_eq!(
+        std::fs::read_to_string(&once).unwrap(),
+        std::fs::read_to_string(&twice).unwrap()
+    );
 }
 
 #[test]
 fn merge_does_not_depend_on_argument_order() {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("subgraphs"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "txt"))
-        .collect();
+    let mut files: Vec<PathBuf> =
+        std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("subgraphs"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "txt"))
+            .collect();
     files.sort();
     let forward: Vec<&str> = files.iter().map(|p| p.to_str().unwrap()).collect();
     let backward: Vec<&str> = forward.iter().rev().copied().collect();
@@ -66,11 +87,31 @@ fn provenance_names_every_copy_and_survives_fmt() {
     let (_, err, code) = merge(&["subgraphs", "--provenance", "-o", out.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&out).unwrap();
-    let first_unit: Vec<&str> = text.split("\n//\n").nth(1).unwrap().lines().filter(|l| l.starts_with("# from: ")).collect();
-    assert!(first_unit.len() >= 3, "the egg-cracking step is shared: {first_unit:?}");
-    assert!(first_unit.iter().all(|l| l.contains("subgraphs/") && l.rsplit(':').next().unwrap().parse::<u32>().is_ok()));
-    foon().args(["fmt", "--check", out.to_str().unwrap()]).assert().success();
-    foon().args(["lint", "--deny", "warnings", out.to_str().unwrap()]).assert().success();
+    let first_unit: Vec<&str> = text
+        .split("\n//\n")
+        .nth(1)
+        .unwrap()
+        .lines()
+        .filter(|l| l.starts_with("# from: "))
+        .collect();
+    assert!(
+        first_unit.len() >= 3,
+        "the egg-cracking step is shared: {first_unit:?}"
+    );
+    assert!(
+        first_unit
+            .iter()
+            .all(|l| l.contains("subgraphs/")
+                && l.rsplit(':').next().unwrap().parse::<u32>().is_ok())
+    );
+    foon()
+        .args(["fmt", "--check", out.to_str().unwrap()])
+        .assert()
+        .success();
+    foon()
+        .args(["lint", "--deny", "warnings", out.to_str().unwrap()])
+        .assert()
+        .success();
 }
 
 #[test]
@@ -80,8 +121,15 @@ fn json_output_carries_sources() {
     let value: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert_eq!(value["format"], "foon-subgraph");
     let units = value["units"].as_array().unwrap();
-    assert!(units.iter().all(|u| !u["sources"].as_array().unwrap().is_empty()));
-    let copies: usize = units.iter().map(|u| u["sources"].as_array().unwrap().len()).sum();
+    assert!(
+        units
+            .iter()
+            .all(|u| !u["sources"].as_array().unwrap().is_empty())
+    );
+    let copies: usize = units
+        .iter()
+        .map(|u| u["sources"].as_array().unwrap().len())
+        .sum();
     assert!(copies > units.len());
 }
 
@@ -106,7 +154,14 @@ fn levels_compare_less_and_less() {
     let distinct = |level: &str| {
         let (_, err, code) = merge(&[&a, &b, &c, "--level", level]);
         assert_eq!(code, 0, "{err}");
-        err.split(" distinct").next().unwrap().rsplit(' ').next().unwrap().parse::<usize>().unwrap()
+        err.split(" distinct")
+            .next()
+            .unwrap()
+            .rsplit(' ')
+            .next()
+            .unwrap()
+            .parse::<usize>()
+            .unwrap()
     };
     assert_eq!(distinct("3"), 3);
     assert_eq!(distinct("2"), 2);
@@ -123,25 +178,44 @@ fn times_flags_and_state_order_do_not_count_but_conflicts_are_reported() {
     let b = write(dir.path(), "b.txt", &format!("//\n{reordered}"));
     let (text, err, code) = merge(&[&a, &b]);
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("2 units read, 1 distinct, 1 duplicates removed"), "{err}");
-    assert!(err.contains("F951") && err.contains("F952"), "flag and composite conflicts: {err}");
-    assert!(text.contains("<0:01,0:02>"), "the first copy is kept: {text}");
+    assert!(
+        err.contains("2 units read, 1 distinct, 1 duplicates removed"),
+        "{err}"
+    );
+    assert!(
+        err.contains("F951") && err.contains("F952"),
+        "flag and composite conflicts: {err}"
+    );
+    assert!(
+        text.contains("<0:01,0:02>"),
+        "the first copy is kept: {text}"
+    );
 }
 
 #[test]
 fn invalid_input_is_refused_unless_skipped() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("net.txt");
-    let bad = write(dir.path(), "bad.txt", &format!("//\n{CRACK}O\tonion\t1\nS\twhole\nM\tchop\n//\n"));
+    let bad = write(
+        dir.path(),
+        "bad.txt",
+        &format!("//\n{CRACK}O\tonion\t1\nS\twhole\nM\tchop\n//\n"),
+    );
     let good = write(dir.path(), "good.txt", &format!("//\n{CRACK}"));
     let (_, err, code) = merge(&[&bad, &good, "-o", out.to_str().unwrap()]);
     assert_eq!(code, 1);
-    assert!(err.contains("F205") && err.contains("nothing written"), "{err}");
+    assert!(
+        err.contains("F205") && err.contains("nothing written"),
+        "{err}"
+    );
     assert!(!out.exists(), "no output on refusal");
     let (_, err, code) = merge(&[&bad, &good, "--skip-invalid", "-o", out.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     assert!(err.contains(&format!("dropped: {bad}:13")), "{err}");
-    assert!(err.contains("2 units read, 1 distinct, 1 duplicates removed, 1 dropped"), "{err}");
+    assert!(
+        err.contains("2 units read, 1 distinct, 1 duplicates removed, 1 dropped"),
+        "{err}"
+    );
     assert!(out.exists());
 }
 
@@ -160,13 +234,29 @@ fn vocabulary_variants_are_reported_with_the_frequent_label() {
     let dir = tempfile::tempdir().unwrap();
     let glass = "O\tdrinking glass\t0\nS\tempty\nO\tmilk\t1\nM\tpour\nO\tdrinking glass\t0\nS\tcontains\t{milk}\n//\n";
     let a = write(dir.path(), "a.txt", &format!("//\n{glass}"));
-    let b = write(dir.path(), "b.txt", &format!("//\n{}", glass.replace("milk", "juice")));
-    let c = write(dir.path(), "c.txt", &format!("//\n{}", glass.replace("drinking glass", "drinking glas")));
+    let b = write(
+        dir.path(),
+        "b.txt",
+        &format!("//\n{}", glass.replace("milk", "juice")),
+    );
+    let c = write(
+        dir.path(),
+        "c.txt",
+        &format!("//\n{}", glass.replace("drinking glass", "drinking glas")),
+    );
     let (_, err, code) = merge(&[&a, &b, &c]);
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("F961") && err.contains("`drinking glas` looks like a variant of `drinking glass`"), "{err}");
+    assert!(
+        err.contains("F961")
+            && err.contains("`drinking glas` looks like a variant of `drinking glass`"),
+        "{err}"
+    );
     assert!(err.contains("c.txt:2:"), "names the file and line: {err}");
-    foon().args(["lint", &a, &b, &c]).assert().success().stdout(predicates::str::contains("F961"));
+    foon()
+        .args(["lint", &a, &b, &c])
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("F961"));
 }
 
 /// An independent unit key: motion label and sorted multisets of objects, each object its
@@ -191,9 +281,15 @@ fn independent_keys(text: &str, skip_lines: &HashSet<usize>) -> Vec<String> {
         }
         let tag = fields[0];
         if tag == "//" {
-            if motions == 1 && !inputs.is_empty() && !outputs.is_empty() && !skip_lines.contains(&start_line) {
-                let mut ins: Vec<String> = inputs.iter().map(|(l, s)| format!("{l}{s:?}")).collect();
-                let mut outs: Vec<String> = outputs.iter().map(|(l, s)| format!("{l}{s:?}")).collect();
+            if motions == 1
+                && !inputs.is_empty()
+                && !outputs.is_empty()
+                && !skip_lines.contains(&start_line)
+            {
+                let mut ins: Vec<String> =
+                    inputs.iter().map(|(l, s)| format!("{l}{s:?}")).collect();
+                let mut outs: Vec<String> =
+                    outputs.iter().map(|(l, s)| format!("{l}{s:?}")).collect();
                 ins.sort();
                 outs.sort();
                 keys.push(format!("{}|{ins:?}|{outs:?}", motion.clone().unwrap()));
@@ -205,14 +301,23 @@ fn independent_keys(text: &str, skip_lines: &HashSet<usize>) -> Vec<String> {
             start_line = number + 1;
             continue;
         }
-        let side = if motions == 0 { &mut inputs } else { &mut outputs };
+        let side = if motions == 0 {
+            &mut inputs
+        } else {
+            &mut outputs
+        };
         match tag.chars().next() {
             Some('O') => side.push((fields.get(1).unwrap_or(&"").to_string(), BTreeSet::new())),
             Some('S') => {
                 let name = fields.get(1).unwrap_or(&"").to_string();
                 let value = match fields.get(2) {
                     Some(v) if v.starts_with('{') => {
-                        let items: BTreeSet<&str> = v.trim_matches(['{', '}']).split(',').map(str::trim).filter(|s| !s.is_empty()).collect();
+                        let items: BTreeSet<&str> = v
+                            .trim_matches(['{', '}'])
+                            .split(',')
+                            .map(str::trim)
+                            .filter(|s| !s.is_empty())
+                            .collect();
                         format!("{items:?}")
                     }
                     Some(v) => v.trim_matches(['[', ']']).trim().to_string(),
@@ -224,7 +329,14 @@ fn independent_keys(text: &str, skip_lines: &HashSet<usize>) -> Vec<String> {
             }
             Some('M') => {
                 motions += 1;
-                motion = Some(fields.get(1).unwrap_or(&"").trim_end_matches('*').trim().to_string());
+                motion = Some(
+                    fields
+                        .get(1)
+                        .unwrap_or(&"")
+                        .trim_end_matches('*')
+                        .trim()
+                        .to_string(),
+                );
             }
             _ => {}
         }
@@ -234,7 +346,11 @@ fn independent_keys(text: &str, skip_lines: &HashSet<usize>) -> Vec<String> {
 
 fn corpus() -> Option<PathBuf> {
     let dir = PathBuf::from(std::env::var_os("FOON_CORPUS")?);
-    let dir = if dir.is_absolute() { dir } else { Path::new(env!("CARGO_MANIFEST_DIR")).join(dir) };
+    let dir = if dir.is_absolute() {
+        dir
+    } else {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(dir)
+    };
     dir.is_dir().then_some(dir)
 }
 
@@ -251,22 +367,34 @@ fn corpus_distinct_counts_match_an_independent_count() {
         let mut dropped: std::collections::HashMap<String, HashSet<usize>> = Default::default();
         for line in err.lines().filter_map(|l| l.strip_prefix("dropped: ")) {
             let (file, number) = line.rsplit_once(':').unwrap();
-            dropped.entry(file.to_string()).or_default().insert(number.parse().unwrap());
+            dropped
+                .entry(file.to_string())
+                .or_default()
+                .insert(number.parse().unwrap());
         }
         let total_dropped: usize = dropped.values().map(HashSet::len).sum();
         assert!(total_dropped < 30, "{dialect}: {total_dropped} dropped");
         let mut all = HashSet::new();
         let mut read = 0;
-        let mut files: Vec<PathBuf> = std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().path()).collect();
+        let mut files: Vec<PathBuf> = std::fs::read_dir(&folder)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
         files.sort();
         for file in files {
             let text = String::from_utf8_lossy(&std::fs::read(&file).unwrap()).into_owned();
-            let skip = dropped.get(file.to_str().unwrap()).cloned().unwrap_or_default();
+            let skip = dropped
+                .get(file.to_str().unwrap())
+                .cloned()
+                .unwrap_or_default();
             let keys = independent_keys(&text, &skip);
             read += keys.len();
             all.extend(keys);
         }
         let expected = format!("{read} units read, {} distinct", all.len());
-        assert!(err.contains(&expected), "{dialect}: expected `{expected}` in {err}");
+        assert!(
+            err.contains(&expected),
+            "{dialect}: expected `{expected}` in {err}"
+        );
     }
 }

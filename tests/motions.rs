@@ -12,9 +12,17 @@ fn foon() -> Command {
 }
 
 fn json_report(args: &[&str]) -> (i32, serde_json::Value) {
-    let out = foon().arg("motions").args(args).args(["--format", "json"]).output().unwrap();
+    let out = foon()
+        .arg("motions")
+        .args(args)
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
     let text = String::from_utf8(out.stdout).unwrap();
-    (out.status.code().unwrap(), serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}")))
+    (
+        out.status.code().unwrap(),
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}")),
+    )
 }
 
 #[test]
@@ -29,7 +37,16 @@ fn rate_file_problems_have_exact_positions() {
             (d.code, line, column)
         })
         .collect();
-    assert_eq!(found, vec![("F901", 4, 1), ("F902", 5, 6), ("F902", 6, 5), ("F903", 7, 1), ("F904", 8, 1)]);
+    assert_eq!(
+        found,
+        vec![
+            ("F901", 4, 1),
+            ("F902", 5, 6),
+            ("F902", 6, 5),
+            ("F903", 7, 1),
+            ("F904", 8, 1)
+        ]
+    );
     assert_eq!(diagnostics[0].help.as_deref(), Some("stir⇥0.5"));
     let duplicate = &diagnostics[4];
     let (first_line, _) = source.line_col(duplicate.secondary[0].span.start as usize);
@@ -40,7 +57,10 @@ fn rate_file_problems_have_exact_positions() {
 
 #[test]
 fn composite_motions_fall_back_to_their_base_rate() {
-    let (table, diagnostics) = parse_rates(&Source::new("r.txt", "pour\t0.85\nstir*\t0.4\nstir\t0.7\n"), FileId(0));
+    let (table, diagnostics) = parse_rates(
+        &Source::new("r.txt", "pour\t0.85\nstir*\t0.4\nstir\t0.7\n"),
+        FileId(0),
+    );
     assert!(diagnostics.is_empty());
     assert_eq!(table.rate("pour*"), Some(0.85));
     assert_eq!(table.rate("stir*"), Some(0.4));
@@ -57,9 +77,18 @@ fn our_rate_file_covers_our_examples_exactly() {
     assert_eq!(report["missing"], serde_json::json!([]));
     assert_eq!(report["unused"], serde_json::json!([]));
     let motions = report["motions"].as_array().unwrap();
-    let counts: Vec<u64> = motions.iter().map(|m| m["units"].as_u64().unwrap()).collect();
-    assert!(counts.windows(2).all(|w| w[0] >= w[1]), "sorted by use: {counts:?}");
-    foon().args(["lint", "--motions", "subgraphs/motions.tsv", "subgraphs"]).assert().success();
+    let counts: Vec<u64> = motions
+        .iter()
+        .map(|m| m["units"].as_u64().unwrap())
+        .collect();
+    assert!(
+        counts.windows(2).all(|w| w[0] >= w[1]),
+        "sorted by use: {counts:?}"
+    );
+    foon()
+        .args(["lint", "--motions", "subgraphs/motions.tsv", "subgraphs"])
+        .assert()
+        .success();
 }
 
 #[test]
@@ -73,14 +102,25 @@ fn a_missing_rate_fails_and_is_named() {
     assert_eq!(code, 1);
     assert_eq!(report["missing"], serde_json::json!(["whisk*"]));
     assert_eq!(report["unused"], serde_json::json!(["stir"]));
-    let out = foon().args(["motions", rates.to_str().unwrap(), net.to_str().unwrap()]).output().unwrap();
+    let out = foon()
+        .args(["motions", rates.to_str().unwrap(), net.to_str().unwrap()])
+        .output()
+        .unwrap();
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("used without a rate (1): whisk*") && text.contains("rated but never used (1): stir"), "{text}");
+    assert!(
+        text.contains("used without a rate (1): whisk*")
+            && text.contains("rated but never used (1): stir"),
+        "{text}"
+    );
 }
 
 fn corpus() -> Option<PathBuf> {
     let dir = PathBuf::from(std::env::var_os("FOON_CORPUS")?);
-    let dir = if dir.is_absolute() { dir } else { Path::new(env!("CARGO_MANIFEST_DIR")).join(dir) };
+    let dir = if dir.is_absolute() {
+        dir
+    } else {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(dir)
+    };
     dir.is_dir().then_some(dir)
 }
 
@@ -91,12 +131,18 @@ fn course_rates_cover_the_course_network_exactly_and_foon_111_lacks_one() {
         return;
     };
     let rates = corpus.join("course/motion.txt");
-    let (code, report) = json_report(&[rates.to_str().unwrap(), corpus.join("course/FOON.txt").to_str().unwrap()]);
+    let (code, report) = json_report(&[
+        rates.to_str().unwrap(),
+        corpus.join("course/FOON.txt").to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{report}");
     assert_eq!(report["missing"], serde_json::json!([]));
     assert_eq!(report["unused"], serde_json::json!([]));
     assert_eq!(report["motions"].as_array().unwrap().len(), 129);
-    let (code, report) = json_report(&[rates.to_str().unwrap(), corpus.join("foon-111/indexed").to_str().unwrap()]);
+    let (code, report) = json_report(&[
+        rates.to_str().unwrap(),
+        corpus.join("foon-111/indexed").to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
     assert_eq!(report["missing"], serde_json::json!(["wipe"]));
 }
