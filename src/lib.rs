@@ -4,6 +4,10 @@
 //! (interned objects, units, networks) → [`lint`] / [`fmt`] → [`output`]. Every command of the
 //! binary is a library function here; `main.rs` only parses arguments and sets exit codes.
 
+// A diagnostic is the error value of the readers; it is returned once per bad file, so its size
+// (spans, notes, help) matters less than keeping it whole.
+#![allow(clippy::result_large_err)]
+
 pub mod convert;
 pub mod diagnostic;
 pub mod fmt;

@@ -209,14 +209,21 @@ fn lint(
         return Err(format!("no .txt or .json files in {}", join(paths)).into());
     }
     let mut options = foon::lint::LintOptions::default();
+    // The rate file is read as a rate file whatever it holds, and linted once: it joins the
+    // sources only after the network files are linted.
+    let rates = motions.map(workspace::read_source).transpose()?;
     let mut rate_diagnostics = Vec::new();
-    if let Some(path) = motions {
-        let (rates, found) = read_rates(&mut db, path)?;
-        options.rates = Some(rates);
+    if let Some(source) = &rates {
+        let (table, found) = foon::motions::parse_rates(source, FileId(db.len() as u32));
+        options.rates = Some(table);
         rate_diagnostics = found;
     }
     let mut report = foon::lint::lint_with(&db, &options);
-    report.diagnostics.extend(rate_diagnostics);
+    if let Some(source) = rates {
+        db.add(source);
+        report.diagnostics.extend(rate_diagnostics);
+        report.files += 1;
+    }
     let summary = report.summary();
     match format {
         Format::Json => println!(
@@ -250,6 +257,9 @@ fn fmt(paths: &[PathBuf], check: bool, write: bool, color: ColorChoice) -> CliRe
     for path in &files {
         let id = db.add(workspace::read_source(path)?);
         let source = db.get(id);
+        if foon::motions::looks_like_rate_file(&source.text) {
+            continue; // a success-rate file is not FOON text
+        }
         match foon::format_source(source, id) {
             Err(errors) => {
                 print_diagnostics(&db, &errors, color)?;

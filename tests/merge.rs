@@ -273,11 +273,12 @@ fn independent_keys(text: &str, skip_lines: &HashSet<usize>) -> Vec<String> {
         let number = i + 1;
         let mut fields: Vec<&str> = line.split('\t').map(str::trim).collect();
         // The format allows a space where the TAB before a related value belongs (`under [pan]`).
-        if fields.len() == 2 && fields[0].starts_with('S') {
-            if let Some(at) = fields[1].find(" [").or_else(|| fields[1].find(" {")) {
-                let (name, value) = fields[1].split_at(at);
-                fields = vec![fields[0], name.trim(), value.trim()];
-            }
+        if fields.len() == 2
+            && fields[0].starts_with('S')
+            && let Some(at) = fields[1].find(" [").or_else(|| fields[1].find(" {"))
+        {
+            let (name, value) = fields[1].split_at(at);
+            fields = vec![fields[0], name.trim(), value.trim()];
         }
         let tag = fields[0];
         if tag == "//" {

@@ -34,29 +34,24 @@ pub fn check(input: &FileInput, rates: &RateTable, out: &mut Vec<Diagnostic>) {
             out.push(d);
             continue;
         };
-        if let Some(rate_span) = motion.rate {
-            if let Ok(rate) = input.text(rate_span).parse::<f64>() {
-                if (rate - entry.rate).abs() > 1e-9 {
-                    out.push(
-                        input
-                            .diagnostic(
-                                "F906",
-                                rate_span,
-                                format!(
-                                    "rate {rate} differs from the file's {} for `{name}`",
-                                    entry.rate
-                                ),
-                            )
-                            .with_label("weighted-FOON rate")
-                            .with_secondary(
-                                rates.file,
-                                entry.line_span,
-                                "the success-rate file says",
-                            )
-                            .with_note("planning uses the file's rate"),
-                    );
-                }
-            }
+        if let Some(rate_span) = motion.rate
+            && let Ok(rate) = input.text(rate_span).parse::<f64>()
+            && (rate - entry.rate).abs() > 1e-9
+        {
+            out.push(
+                input
+                    .diagnostic(
+                        "F906",
+                        rate_span,
+                        format!(
+                            "rate {rate} differs from the file's {} for `{name}`",
+                            entry.rate
+                        ),
+                    )
+                    .with_label("weighted-FOON rate")
+                    .with_secondary(rates.file, entry.line_span, "the success-rate file says")
+                    .with_note("planning uses the file's rate"),
+            );
         }
     }
 }

@@ -100,19 +100,18 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
 
 fn check_contradictions(input: &FileInput, states: &[StateView], out: &mut Vec<Diagnostic>) {
     let plain = |name: &str| states.iter().find(|s| s.value.is_none() && s.name == name);
-    if let Some(empty) = plain("empty") {
-        if let Some(contains) = states
+    if let Some(empty) = plain("empty")
+        && let Some(contains) = states
             .iter()
             .find(|s| matches!(s.value, Some(Value::Ingredients(_))))
-        {
-            out.push(
-                input
-                    .diagnostic("F403", empty.span, "`empty` together with `contains`")
-                    .with_label("empty")
-                    .with_secondary(input.file, contains.span, "but contains this")
-                    .with_help("delete `empty`, or the `contains` line"),
-            );
-        }
+    {
+        out.push(
+            input
+                .diagnostic("F403", empty.span, "`empty` together with `contains`")
+                .with_label("empty")
+                .with_secondary(input.file, contains.span, "but contains this")
+                .with_help("delete `empty`, or the `contains` line"),
+        );
     }
     for (a, b) in OPPOSITES {
         if let (Some(first), Some(second)) = (plain(a), plain(b)) {

@@ -25,17 +25,17 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
         }
         if unit.is_empty() {
             // A leading `//` (the usual header after the comments) is not an empty unit.
-            if index > 0 {
-                if let Some(terminator) = unit.terminator {
-                    let mut d = input
-                        .diagnostic("F206", lines[terminator].span, "empty unit")
-                        .with_label("nothing since the previous `//`")
-                        .with_help("delete one of the two `//` lines");
-                    if let Some(previous) = units[index - 1].terminator {
-                        d = d.with_secondary(input.file, lines[previous].span, "previous `//`");
-                    }
-                    out.push(d);
+            if index > 0
+                && let Some(terminator) = unit.terminator
+            {
+                let mut d = input
+                    .diagnostic("F206", lines[terminator].span, "empty unit")
+                    .with_label("nothing since the previous `//`")
+                    .with_help("delete one of the two `//` lines");
+                if let Some(previous) = units[index - 1].terminator {
+                    d = d.with_secondary(input.file, lines[previous].span, "previous `//`");
                 }
+                out.push(d);
             }
             continue;
         }

@@ -9,23 +9,21 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
     for line in &input.syntax.lines {
         check_whitespace(input, line, out);
         check_case(input, line, out);
-        if let LineKind::State(state) = &line.kind {
-            if let Some(StateValue::Ingredients { span, .. }) = &state.value {
-                let text = input.text(*span);
-                if let Some(at) = text.find(", ").or_else(|| text.find(" ,")) {
-                    out.push(
-                        input
-                            .diagnostic(
-                                "F704",
-                                span.sub(at, at + 2),
-                                "space next to a comma in an ingredient list",
-                            )
-                            .with_label("here")
-                            .with_help(
-                                text.split(',').map(str::trim).collect::<Vec<_>>().join(","),
-                            ),
-                    );
-                }
+        if let LineKind::State(state) = &line.kind
+            && let Some(StateValue::Ingredients { span, .. }) = &state.value
+        {
+            let text = input.text(*span);
+            if let Some(at) = text.find(", ").or_else(|| text.find(" ,")) {
+                out.push(
+                    input
+                        .diagnostic(
+                            "F704",
+                            span.sub(at, at + 2),
+                            "space next to a comma in an ingredient list",
+                        )
+                        .with_label("here")
+                        .with_help(text.split(',').map(str::trim).collect::<Vec<_>>().join(",")),
+                );
             }
         }
     }

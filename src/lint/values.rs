@@ -25,18 +25,14 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
                         );
                     }
                 }
-                if let Some(category) = object.category {
-                    if input.text(category).parse::<u32>().is_err() {
-                        out.push(
-                            input
-                                .diagnostic(
-                                    "F307",
-                                    category,
-                                    "object category is not a whole number",
-                                )
-                                .with_label("expected a category number"),
-                        );
-                    }
+                if let Some(category) = object.category
+                    && input.text(category).parse::<u32>().is_err()
+                {
+                    out.push(
+                        input
+                            .diagnostic("F307", category, "object category is not a whole number")
+                            .with_label("expected a category number"),
+                    );
                 }
             }
             LineKind::Motion(motion) => {

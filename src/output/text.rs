@@ -64,10 +64,10 @@ fn write_object(out: &mut String, object: &UnitObject, network: &Network) {
     if let Some(moves) = object.moves {
         out.push_str(if moves { "\t1" } else { "\t0" });
     }
-    if let Some(category) = object.category {
-        if object.moves.is_some() {
-            let _ = write!(out, "\t{category}");
-        }
+    if let Some(category) = object.category
+        && object.moves.is_some()
+    {
+        let _ = write!(out, "\t{category}");
     }
     if object.goal {
         out.push_str("\t!");

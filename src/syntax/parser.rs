@@ -94,7 +94,9 @@ impl<'a> Parser<'a> {
 
     fn line(&mut self, span: Span, newline: Span, tokens: &Tokens) -> Line {
         self.check_control_characters(tokens);
-        let first_text = tokens.iter().find(|(t, _)| *t != LineToken::Spaces);
+        let first_text = tokens
+            .iter()
+            .find(|(t, _)| !matches!(t, LineToken::Spaces | LineToken::Tab));
         let Some(&(_, first)) = first_text else {
             return Line {
                 span,
