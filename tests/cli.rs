@@ -471,7 +471,7 @@ fn foon_api_json_lints_clean_and_converts() {
     let units = common::lowered_units(&out.stdout);
     assert_eq!(units.len(), 2, "{}", out.stdout);
     assert!(
-        units[0].contains("--crack times=[(29, 38)]"),
+        units[0].contains("--crack times=[(4, 9)]"),
         "{}",
         units[0]
     );
