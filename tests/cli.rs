@@ -425,7 +425,6 @@ fn invalid_json_reports_f801_with_a_position() {
 }
 
 #[test]
-#[ignore = "bug: json::error subtracts one from serde_json's position, so F801/F803 point one character before where the parser stopped"]
 fn json_positions_are_where_the_parser_stopped() {
     let (_, report) = lint_json(&["tests/fixtures/json/bad_syntax.json"]);
     assert_eq!(
@@ -470,11 +469,7 @@ fn foon_api_json_lints_clean_and_converts() {
     assert_eq!(out.code, 0, "{}", out.stderr);
     let units = common::lowered_units(&out.stdout);
     assert_eq!(units.len(), 2, "{}", out.stdout);
-    assert!(
-        units[0].contains("--crack times=[(4, 9)]"),
-        "{}",
-        units[0]
-    );
+    assert!(units[0].contains("--crack times=[(4, 9)]"), "{}", units[0]);
     assert!(units[1].contains("--beat times=assumed"), "{}", units[1]);
     // foon_api keeps the ingredients on the object; they go back to its `contains` state.
     assert!(

@@ -528,7 +528,6 @@ fn a_two_megabyte_line_among_foon_lines_is_one_f101() {
 }
 
 #[test]
-#[ignore = "bug: lint::vocabulary builds every one-character deletion of every label (quadratic memory in the label's length): a 20 KB label takes seconds and ~800 MB, a 2 MB label runs out of memory"]
 fn a_two_megabyte_label_lints_quickly() {
     let label: String = (0..2 * 1024 * 1024)
         .map(|i| (b'a' + (i * 7 % 26) as u8) as char)

@@ -481,7 +481,6 @@ fn json_errors_point_into_the_file() {
 }
 
 #[test]
-#[ignore = "bug: motions::looks_like_rate_file takes FOON text whose lines end in a number (e.g. `O⇥Egg⇥1`) for a rate file, so lint runs no FOON rule on these registry examples"]
 fn examples_mistaken_for_rate_files() {
     let mut missed = Vec::new();
     for code in MISTAKEN_FOR_RATE_FILE {
@@ -500,7 +499,6 @@ fn examples_mistaken_for_rate_files() {
 }
 
 #[test]
-#[ignore = "bug: F404's documented bad example (`S⇥contains⇥{egg,milk,egg}` alone) reports F201 but not F404: objects::check_ingredients only runs on states that follow an object"]
 fn f404_example_as_documented() {
     let rule = foon::lint::registry::find("F404").unwrap();
     let found = lint_bytes("bad.txt", rule.bad.as_bytes(), None);
