@@ -35,6 +35,17 @@ fn bench(c: &mut Criterion) {
     group.bench_function("parse", |b| {
         b.iter(|| black_box(foon::parse(black_box(&source), FileId(0))))
     });
+    // The same, with the syntax tree dropped outside the timing: the difference is the cost of
+    // freeing the tree (one heap block per line and per list).
+    group.bench_function("parse (drop not timed)", |b| {
+        b.iter_with_large_drop(|| foon::parse(black_box(&source), FileId(0)))
+    });
+    // A floor for any parser that looks at every byte: one memchr2 pass over TABs and newlines.
+    group.bench_function("baseline: memchr2 tab/newline scan", |b| {
+        b.iter(|| {
+            black_box(memchr::memchr2_iter(b'\t', b'\n', black_box(source.text.as_bytes())).count())
+        })
+    });
     group.bench_function("lint_text", |b| {
         b.iter(|| {
             let mut network = Network::new();

@@ -1,6 +1,9 @@
 //! Times each stage on one file: `cargo run --release --example timing -- FILE`.
 use std::time::Instant;
 
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() {
     let path = std::env::args().nth(1).expect("FILE");
     let bytes = std::fs::read(&path).expect("read");

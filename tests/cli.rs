@@ -409,10 +409,12 @@ fn invalid_json_reports_f801_with_a_position() {
     assert_eq!(codes(&report), vec!["F801"]);
     let d = &report["diagnostics"][0];
     assert_eq!(d["line"], 3, "the missing comma is on line 3: {d}");
-    // serde_json stops at column 41 (the `"` after `["empty"] `); foon underlines the character
-    // before it (see `json_positions_are_where_the_parser_stopped`).
-    let column = d["column"].as_u64().unwrap();
-    assert!((40..=41).contains(&column), "{d}");
+    // Where serde_json stops: the `"` after `["empty"] `, column 41.
+    assert_eq!(
+        (d["column"].as_u64(), d["end_line"].as_u64()),
+        (Some(41), Some(3)),
+        "{d}"
+    );
     let out = foon_run(&["lint", "tests/fixtures/json/bad_syntax.json"]);
     assert!(
         out.stdout.contains("error[F801]")
@@ -421,23 +423,6 @@ fn invalid_json_reports_f801_with_a_position() {
                 .contains("tests/fixtures/json/bad_syntax.json:3:"),
         "{}",
         out.stdout
-    );
-}
-
-#[test]
-fn json_positions_are_where_the_parser_stopped() {
-    let (_, report) = lint_json(&["tests/fixtures/json/bad_syntax.json"]);
-    assert_eq!(
-        report["diagnostics"][0]["column"], 41,
-        "{}",
-        report["diagnostics"][0]
-    );
-    // `"states": "whole"`: the value ends at the closing quote, column 36.
-    let (_, report) = lint_json(&["tests/fixtures/json/kitchen_bad_states.json"]);
-    assert_eq!(
-        report["diagnostics"][0]["column"], 36,
-        "{}",
-        report["diagnostics"][0]
     );
 }
 
@@ -456,6 +441,8 @@ fn kitchen_with_a_string_of_states_reports_f803() {
     assert_eq!(codes(&report), vec!["F803"]);
     let d = &report["diagnostics"][0];
     assert_eq!(d["line"], 2);
+    // `"states": "whole"`: where the value that breaks the schema ends, its closing quote.
+    assert_eq!(d["column"], 36, "{d}");
     assert!(d["message"].as_str().unwrap().contains("whole"), "{d}");
 }
 

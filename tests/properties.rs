@@ -527,6 +527,8 @@ fn a_two_megabyte_line_among_foon_lines_is_one_f101() {
     );
 }
 
+/// Regression: the vocabulary check once built every one-character deletion of every label,
+/// quadratic in the label's length (a 2 MB label ran out of memory).
 #[test]
 fn a_two_megabyte_label_lints_quickly() {
     let label: String = (0..2 * 1024 * 1024)

@@ -10,20 +10,6 @@ use foon::motions::{RateTable, parse_rates};
 use foon::{Diagnostic, FileId, Source, SourceDb};
 use std::collections::BTreeSet;
 
-/// Examples that `foon::lint::lint` takes for a success-rate file (every line is a name and a
-/// number, e.g. `O⇥Egg⇥1`), so none of the FOON text rules run on them. See
-/// `examples_mistaken_for_rate_files` (ignored: a bug in `motions::looks_like_rate_file`). Here
-/// they are linted with a leading `//` header line, which the registry documents as harmless
-/// (F206) and which makes the text unmistakably FOON.
-const MISTAKEN_FOR_RATE_FILE: &[&str] = &[
-    "F107", "F108", "F109", "F306", "F601", "F602", "F604", "F702", "F703", "F906",
-];
-
-/// Examples whose bad text is a state line with no object above it: the F404 check only looks at
-/// states of objects, so the documented example reports F201 and not F404. See
-/// `f404_example_as_documented` (ignored). Here the state gets an object line above it.
-const ORPHAN_STATE_EXAMPLE: &[&str] = &["F404"];
-
 /// An example as real input: a trailing `   (...)` annotation is removed (and returned), and a
 /// literal `\xNN` becomes the byte it names (F108's Latin-1 byte, F109's BEL).
 fn decode_example(text: &str) -> (Vec<u8>, Option<String>) {
@@ -118,18 +104,10 @@ fn assert_not_reported(rule: &Rule, found: &[Diagnostic], what: &str) {
     );
 }
 
-/// The bad and good example of a FOON text rule, with the adjustments documented above.
+/// The bad and good example of a FOON text rule, decoded, with the bad one's annotation.
 fn text_examples(rule: &Rule) -> (Vec<u8>, Vec<u8>, Option<String>) {
-    let (mut bad, annotation) = decode_example(rule.bad);
-    let (mut good, _) = decode_example(rule.good);
-    if ORPHAN_STATE_EXAMPLE.contains(&rule.code) {
-        bad.splice(0..0, b"O\tbowl\t0\n".iter().copied());
-        good.splice(0..0, b"O\tbowl\t0\n".iter().copied());
-    }
-    if MISTAKEN_FOR_RATE_FILE.contains(&rule.code) {
-        bad.splice(0..0, b"//\n".iter().copied());
-        good.splice(0..0, b"//\n".iter().copied());
-    }
+    let (bad, annotation) = decode_example(rule.bad);
+    let (good, _) = decode_example(rule.good);
     (bad, good, annotation)
 }
 
@@ -480,29 +458,35 @@ fn json_errors_point_into_the_file() {
     assert_eq!(line, 2, "the parser stops on line 2");
 }
 
+/// Regression: FOON text whose lines all end in a number (`O⇥Egg⇥1`, a weighted motion line)
+/// was once taken for a success-rate file, so no FOON rule ran on it.
 #[test]
-fn examples_mistaken_for_rate_files() {
-    let mut missed = Vec::new();
-    for code in MISTAKEN_FOR_RATE_FILE {
-        let rule = foon::lint::registry::find(code).unwrap();
-        let (bad, _) = decode_example(rule.bad);
-        let rates = rates_for(rule, decode_example(rule.bad).1.as_deref());
-        let found = lint_bytes("bad.txt", &bad, rates.as_deref());
-        if !codes(&found).contains(code) {
-            missed.push((*code, codes(&found)));
+fn foon_examples_are_not_taken_for_rate_files() {
+    for rule in RULES {
+        let rate_file_rule =
+            rule.family == Family::Motions && !matches!(rule.code, "F905" | "F906");
+        if rule.family == Family::Json || rule.family == Family::Merge || rate_file_rule {
+            continue;
+        }
+        for (what, example) in [("bad", rule.bad), ("good", rule.good)] {
+            let (bytes, _) = decode_example(example);
+            let text = String::from_utf8_lossy(&bytes);
+            assert!(
+                !foon::motions::looks_like_rate_file(&text),
+                "{}'s {what} example is taken for a rate file",
+                rule.code
+            );
         }
     }
-    assert!(
-        missed.is_empty(),
-        "bad examples linted as rate files: {missed:?}"
-    );
-}
-
-#[test]
-fn f404_example_as_documented() {
-    let rule = foon::lint::registry::find("F404").unwrap();
-    let found = lint_bytes("bad.txt", rule.bad.as_bytes(), None);
-    assert_reported(rule, &found, "bad example");
+    for code in ["F901", "F902", "F904"] {
+        let rule = foon::lint::registry::find(code).unwrap();
+        assert!(
+            foon::motions::looks_like_rate_file(rule.good),
+            "{code}'s good example is a rate file"
+        );
+    }
+    let found = lint_bytes("one.txt", b"O\tEgg\t1\n", None);
+    assert!(codes(&found).contains(&"F703"), "{:?}", codes(&found));
 }
 
 /// A subgraph that uses `label` as an object `count` times.

@@ -52,7 +52,7 @@ fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
     {
         return;
     }
-    for field in &line.fields {
+    for field in input.syntax.fields_of(line) {
         if field.span.is_empty() && field.raw.is_empty() && field.raw.start > line.span.start {
             let at = Span::new(field.raw.start as usize - 1, field.raw.start as usize + 1);
             out.push(

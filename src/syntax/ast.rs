@@ -3,6 +3,11 @@
 //! byte and every diagnostic can underline exact columns.
 
 use crate::source::Span;
+use smallvec::SmallVec;
+
+/// Small inline vectors: most lines have at most four fields and most objects a few states, so
+/// these never touch the allocator in the common case.
+pub type Fields = SmallVec<[Field; 4]>;
 
 #[derive(Debug, Clone, Default)]
 pub struct SyntaxFile {
@@ -10,6 +15,25 @@ pub struct SyntaxFile {
     pub bom: bool,
     pub lines: Vec<Line>,
     pub units: Vec<UnitSyntax>,
+    /// The fields of every line, line after line; a [`Line`] names its range.
+    pub fields: Vec<Field>,
+}
+
+impl SyntaxFile {
+    /// The fields of one line (the first is the tag).
+    pub fn fields_of(&self, line: &Line) -> &[Field] {
+        self.fields
+            .get(line.fields.start as usize..line.fields.end as usize)
+            .unwrap_or(&[])
+    }
+}
+
+/// Where a line's fields are in [`SyntaxFile::fields`]. One flat array for the whole file keeps
+/// a line small (a large network has millions of them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct FieldRange {
+    pub start: u32,
+    pub end: u32,
 }
 
 /// How the fields of a line are separated.
@@ -29,8 +53,8 @@ pub struct Line {
     /// The line ending (`\n` or `\r\n`), empty on a last line without one.
     pub newline: Span,
     pub separator: Separator,
-    /// Fields, trimmed of surrounding spaces. The first is the tag.
-    pub fields: Vec<Field>,
+    /// Fields, trimmed of surrounding spaces (see [`SyntaxFile::fields_of`]).
+    pub fields: FieldRange,
     pub kind: LineKind,
 }
 
@@ -54,7 +78,8 @@ pub enum LineKind {
     Separator,
     Object(ObjectLine),
     State(StateLine),
-    Motion(MotionLine),
+    /// Boxed: motion lines are the largest and the rarest.
+    Motion(Box<MotionLine>),
     /// A line whose tag is not one of `O`, `S`, `M`, `//`, `#`.
     Unknown,
 }
@@ -133,10 +158,13 @@ pub enum Times {
     /// No time fields (merged networks).
     None,
     /// `<Assumed>` or `Assumed⇥Assumed`; `spans` are the words as written (case is checked).
-    Assumed { style: TimeStyle, spans: Vec<Span> },
+    Assumed {
+        style: TimeStyle,
+        spans: SmallVec<[Span; 2]>,
+    },
     Intervals {
         style: TimeStyle,
-        intervals: Vec<(Time, Time)>,
+        intervals: SmallVec<[(Time, Time); 1]>,
         span: Span,
     },
     /// Unreadable times; the parser reported why.
@@ -148,7 +176,7 @@ pub enum Times {
 pub struct ObjectSyntax {
     /// Index of the `O` line in [`SyntaxFile::lines`].
     pub line: usize,
-    pub states: Vec<usize>,
+    pub states: SmallVec<[usize; 4]>,
 }
 
 /// The lines between two `//` separators.
@@ -157,16 +185,16 @@ pub struct UnitSyntax {
     /// First and one-past-last line index of the unit's content (comments inside included).
     pub first_line: usize,
     pub end_line: usize,
-    pub inputs: Vec<ObjectSyntax>,
+    pub inputs: SmallVec<[ObjectSyntax; 3]>,
     /// Line indices of every `M` line; a well-formed unit has exactly one.
-    pub motions: Vec<usize>,
-    pub outputs: Vec<ObjectSyntax>,
+    pub motions: SmallVec<[usize; 1]>,
+    pub outputs: SmallVec<[ObjectSyntax; 2]>,
     /// State lines with no object before them in the unit.
-    pub orphan_states: Vec<usize>,
+    pub orphan_states: SmallVec<[usize; 1]>,
     /// Line index of the closing `//`, if any.
     pub terminator: Option<usize>,
     /// Comment lines inside the unit (e.g. `# from:` provenance).
-    pub comments: Vec<usize>,
+    pub comments: SmallVec<[usize; 1]>,
 }
 
 impl UnitSyntax {

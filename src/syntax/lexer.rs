@@ -17,7 +17,9 @@ pub enum LineToken {
     /// A carriage return not followed by a newline.
     #[token("\r")]
     CarriageReturn,
-    #[regex(r"[^\t\n\r ]+")]
+    /// A run of text; single spaces inside it (`mixing bowl`) belong to it, so a label is one
+    /// token. Runs of two or more spaces, and spaces at either end, are [`LineToken::Spaces`].
+    #[regex(r"[^\t\n\r ]+( [^\t\n\r ]+)*")]
     Text,
 }
 
@@ -73,9 +75,7 @@ mod tests {
             vec![
                 (LineToken::Text, "O"),
                 (LineToken::Tab, "\t"),
-                (LineToken::Text, "mixing"),
-                (LineToken::Spaces, " "),
-                (LineToken::Text, "bowl"),
+                (LineToken::Text, "mixing bowl"),
                 (LineToken::Tab, "\t"),
                 (LineToken::Text, "1"),
                 (LineToken::Newline, "\r\n"),

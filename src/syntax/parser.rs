@@ -7,6 +7,7 @@ use super::lexer::{LineToken, TimeToken, ValueToken};
 use crate::diagnostic::Diagnostic;
 use crate::source::{FileId, Source, Span};
 use logos::Logos;
+use smallvec::{SmallVec, smallvec};
 
 /// The result of parsing one file.
 #[derive(Debug, Clone)]
@@ -21,6 +22,11 @@ pub fn parse(source: &Source, file_id: FileId) -> Parsed {
         source,
         file_id,
         diagnostics: Vec::new(),
+        fields: Vec::with_capacity(source.line_starts().len() * 3),
+        has_controls: source
+            .text
+            .bytes()
+            .any(|b| (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r')) || b == 0x7f),
     };
     for &span in &source.invalid_utf8 {
         parser.diagnostics.push(
@@ -41,6 +47,11 @@ struct Parser<'a> {
     source: &'a Source,
     file_id: FileId,
     diagnostics: Vec<Diagnostic>,
+    /// Every line's fields, in order (becomes [`SyntaxFile::fields`]).
+    fields: Vec<Field>,
+    /// Whether the text has any control byte at all: one vectorised scan of the file spares a
+    /// scan of every token.
+    has_controls: bool,
 }
 
 type Tokens = Vec<(LineToken, Span)>;
@@ -65,7 +76,7 @@ impl<'a> Parser<'a> {
         let text = self.source.text.as_str();
         let bom = text.starts_with('\u{feff}');
         let start = if bom { '\u{feff}'.len_utf8() } else { 0 };
-        let mut lines = Vec::with_capacity(text.len() / 12);
+        let mut lines = Vec::with_capacity(self.source.line_starts().len());
         let mut tokens: Tokens = Vec::with_capacity(16);
         let mut line_start = start;
         let mut lexer = LineToken::lexer(&text[start..]);
@@ -89,7 +100,12 @@ impl<'a> Parser<'a> {
             lines.push(self.line(content, Span::new(text.len(), text.len()), &tokens));
         }
         let units = group_units(&lines);
-        SyntaxFile { bom, lines, units }
+        SyntaxFile {
+            bom,
+            lines,
+            units,
+            fields: std::mem::take(&mut self.fields),
+        }
     }
 
     fn line(&mut self, span: Span, newline: Span, tokens: &Tokens) -> Line {
@@ -102,7 +118,7 @@ impl<'a> Parser<'a> {
                 span,
                 newline,
                 separator: Separator::Tabs,
-                fields: Vec::new(),
+                fields: self.push_fields(&[]),
                 kind: LineKind::Blank,
             };
         };
@@ -113,10 +129,10 @@ impl<'a> Parser<'a> {
                 span,
                 newline,
                 separator: Separator::Tabs,
-                fields: vec![Field {
+                fields: self.push_fields(&[Field {
                     span: content,
                     raw: span,
-                }],
+                }]),
                 kind,
             };
         }
@@ -128,12 +144,22 @@ impl<'a> Parser<'a> {
                 .set_help("replace each run of spaces between fields with a single TAB");
         }
         let kind = self.kind(&fields);
+        let fields = self.push_fields(&fields);
         Line {
             span,
             newline,
             separator,
             fields,
             kind,
+        }
+    }
+
+    fn push_fields(&mut self, fields: &[Field]) -> FieldRange {
+        let start = self.fields.len() as u32;
+        self.fields.extend_from_slice(fields);
+        FieldRange {
+            start,
+            end: self.fields.len() as u32,
         }
     }
 
@@ -145,7 +171,7 @@ impl<'a> Parser<'a> {
                     .set_help("remove it, or end the line with `\\r\\n` or `\\n`");
                 continue;
             }
-            if token != LineToken::Text {
+            if token != LineToken::Text || !self.has_controls {
                 continue;
             }
             let text = self.text(span);
@@ -246,7 +272,7 @@ impl<'a> Parser<'a> {
         match letter {
             'O' => LineKind::Object(self.object(tag, fields)),
             'S' => LineKind::State(self.state(tag, fields)),
-            _ => LineKind::Motion(self.motion(tag, fields)),
+            _ => LineKind::Motion(Box::new(self.motion(tag, fields))),
         }
     }
 
@@ -541,7 +567,7 @@ impl<'a> Parser<'a> {
                 }
             }
         }
-        let rest: Vec<Span> = fields
+        let rest: SmallVec<[Span; 4]> = fields
             .iter()
             .skip(2)
             .filter(|f| !f.span.is_empty())
@@ -593,7 +619,7 @@ impl<'a> Parser<'a> {
     fn angle_times(&mut self, span: Span) -> Times {
         let text = self.text(span);
         let mut lexer = TimeToken::lexer(text);
-        let mut parts: Vec<Vec<(TimeToken, Span)>> = vec![Vec::new()];
+        let mut parts: SmallVec<[SmallVec<[(TimeToken, Span); 3]>; 2]> = smallvec![SmallVec::new()];
         let mut closed = false;
         let mut junk = None;
         let _ = lexer.next(); // the `<`
@@ -608,7 +634,7 @@ impl<'a> Parser<'a> {
                     }
                     break;
                 }
-                Ok(TimeToken::Comma) => parts.push(Vec::new()),
+                Ok(TimeToken::Comma) => parts.push(SmallVec::new()),
                 Ok(TimeToken::Space) => {}
                 Ok(t) => parts.last_mut().expect("non-empty").push((t, at)),
                 Err(()) => {
@@ -632,14 +658,14 @@ impl<'a> Parser<'a> {
         if parts.len() == 1 && parts[0].len() == 1 && parts[0][0].0 == TimeToken::Word {
             let word = parts[0][0].1;
             return self
-                .assumed(TimeStyle::Angle, vec![word])
+                .assumed(TimeStyle::Angle, smallvec![word])
                 .unwrap_or(Times::Malformed { span });
         }
         let dashed = parts
             .iter()
             .filter(|p| p.iter().any(|(t, _)| *t == TimeToken::Dash))
             .count();
-        let mut intervals = Vec::new();
+        let mut intervals = SmallVec::new();
         if dashed == 0 && parts.len() == 2 {
             let start = self.time(&parts[0], span);
             let end = self.time(&parts[1], span);
@@ -684,7 +710,7 @@ impl<'a> Parser<'a> {
         let Some(second) = second else {
             if is_word(&first_tokens) {
                 // A lone `Assumed` (or a misspelling): accept the word, the end is missing.
-                let times = self.assumed(TimeStyle::Fields, vec![first]);
+                let times = self.assumed(TimeStyle::Fields, smallvec![first]);
                 self.report("F102", first, "motion has a start time but no end time")
                     .set_label("expected a TAB and the end time after this")
                     .set_help("write `Assumed⇥Assumed`, or `<Assumed>`");
@@ -697,7 +723,7 @@ impl<'a> Parser<'a> {
         let second_tokens = self.time_tokens(second);
         if is_word(&first_tokens) && is_word(&second_tokens) {
             return self
-                .assumed(TimeStyle::Fields, vec![first, second])
+                .assumed(TimeStyle::Fields, smallvec![first, second])
                 .unwrap_or(Times::Malformed { span: whole });
         }
         let start = self.time(&first_tokens, first);
@@ -705,17 +731,17 @@ impl<'a> Parser<'a> {
         match (start, end) {
             (Some(s), Some(e)) => Times::Intervals {
                 style: TimeStyle::Fields,
-                intervals: vec![(s, e)],
+                intervals: smallvec![(s, e)],
                 span: whole,
             },
             _ => Times::Malformed { span: whole },
         }
     }
 
-    fn time_tokens(&self, span: Span) -> Vec<(TimeToken, Span)> {
+    fn time_tokens(&self, span: Span) -> SmallVec<[(TimeToken, Span); 3]> {
         let text = self.text(span);
         let mut lexer = TimeToken::lexer(text);
-        let mut tokens = Vec::new();
+        let mut tokens = SmallVec::new();
         while let Some(token) = lexer.next() {
             let r = lexer.span();
             match token {
@@ -728,7 +754,7 @@ impl<'a> Parser<'a> {
         tokens
     }
 
-    fn assumed(&mut self, style: TimeStyle, spans: Vec<Span>) -> Option<Times> {
+    fn assumed(&mut self, style: TimeStyle, spans: SmallVec<[Span; 2]>) -> Option<Times> {
         for &span in &spans {
             let word = self.text(span);
             if !word.eq_ignore_ascii_case("assumed") {
@@ -773,7 +799,8 @@ impl<'a> Parser<'a> {
             return None;
         };
         let text = self.text(*span);
-        let numbers: Vec<Option<u32>> = text.split(':').map(|n| n.parse::<u32>().ok()).collect();
+        let numbers: SmallVec<[Option<u32>; 3]> =
+            text.split(':').map(|n| n.parse::<u32>().ok()).collect();
         let valid_parts = numbers.len() == 2 || numbers.len() == 3;
         let bounded = numbers.iter().skip(1).all(|n| n.is_some_and(|n| n < 60));
         if !valid_parts
@@ -832,20 +859,40 @@ fn trimmed_end(tokens: &Tokens, line: Span) -> usize {
 
 /// Splits a line's tokens into fields: at TABs, or (on a line with no TAB) at runs of two or
 /// more spaces and at the space after a tag.
-fn split_fields(source: &Source, line: Span, tokens: &Tokens) -> (Vec<Field>, Separator) {
+fn split_fields(source: &Source, line: Span, tokens: &Tokens) -> (Fields, Separator) {
     let has_tab = tokens.iter().any(|(t, _)| *t == LineToken::Tab);
-    let mut fields = Vec::with_capacity(4);
+    // `O carrot 0` (single spaces, no TAB): the tag is a field of its own.
+    if !has_tab {
+        if let Some(&(LineToken::Text, first)) =
+            tokens.iter().find(|(t, _)| *t != LineToken::Spaces)
+        {
+            let text = source.slice(first);
+            if let Some(space) = text.find(' ').filter(|&i| is_tag(&text[..i])) {
+                let mut split: Tokens = Vec::with_capacity(tokens.len() + 2);
+                for &(token, span) in tokens {
+                    if span == first {
+                        split.push((LineToken::Text, first.sub(0, space)));
+                        split.push((LineToken::Spaces, first.sub(space, space + 1)));
+                        split.push((LineToken::Text, first.sub(space + 1, text.len())));
+                    } else {
+                        split.push((token, span));
+                    }
+                }
+                return split_fields(source, line, &split);
+            }
+        }
+    }
+    let mut fields = Fields::new();
     let mut raw_start = line.start as usize;
     let mut text_span: Option<Span> = None;
     let mut used_spaces = false;
-    let push =
-        |fields: &mut Vec<Field>, raw_start: usize, raw_end: usize, text_span: Option<Span>| {
-            let span = text_span.unwrap_or(Span::new(raw_start, raw_start));
-            fields.push(Field {
-                span,
-                raw: Span::new(raw_start, raw_end),
-            });
-        };
+    let push = |fields: &mut Fields, raw_start: usize, raw_end: usize, text_span: Option<Span>| {
+        let span = text_span.unwrap_or(Span::new(raw_start, raw_start));
+        fields.push(Field {
+            span,
+            raw: Span::new(raw_start, raw_end),
+        });
+    };
     for (index, &(token, span)) in tokens.iter().enumerate() {
         let is_separator = match token {
             LineToken::Tab => true,
@@ -899,7 +946,7 @@ fn group_units(lines: &[Line]) -> Vec<UnitSyntax> {
             LineKind::Object(_) => {
                 let object = ObjectSyntax {
                     line: index,
-                    states: Vec::new(),
+                    states: SmallVec::new(),
                 };
                 if unit.motions.is_empty() {
                     unit.inputs.push(object);

@@ -28,7 +28,7 @@ pub fn format_canonical(file: &SyntaxFile, source: &Source) -> String {
     let mut out = String::with_capacity(source.text.len());
     for line in &file.lines {
         let start = out.len();
-        format_line(&mut out, line, source);
+        format_line(&mut out, line, file, source);
         if out.len() > start {
             out.push('\n');
         }
@@ -36,15 +36,15 @@ pub fn format_canonical(file: &SyntaxFile, source: &Source) -> String {
     out
 }
 
-fn format_line(out: &mut String, line: &Line, source: &Source) {
+fn format_line(out: &mut String, line: &Line, file: &SyntaxFile, source: &Source) {
     let text = |span| source.slice(span);
     match &line.kind {
         LineKind::Blank => {}
-        LineKind::Comment { .. } => out.push_str(text(line.fields[0].span)),
+        LineKind::Comment { .. } => out.push_str(text(file.fields_of(line)[0].span)),
         LineKind::Separator => out.push_str("//"),
         LineKind::Unknown => {
             // Unknown lines are errors, so `fmt` refuses the file; print them as written anyway.
-            let fields: Vec<&str> = line.fields.iter().map(|f| text(f.span)).collect();
+            let fields: Vec<&str> = file.fields_of(line).iter().map(|f| text(f.span)).collect();
             out.push_str(&fields.join("\t"));
         }
         LineKind::Object(object) => {
