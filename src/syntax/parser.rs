@@ -55,6 +55,8 @@ struct Parser<'a> {
 }
 
 type Tokens = Vec<(LineToken, Span)>;
+/// The tokens of one time, or one part of a time field.
+type TimeTokens = SmallVec<[(TimeToken, Span); 3]>;
 
 impl<'a> Parser<'a> {
     fn text(&self, span: Span) -> &'a str {
@@ -619,7 +621,7 @@ impl<'a> Parser<'a> {
     fn angle_times(&mut self, span: Span) -> Times {
         let text = self.text(span);
         let mut lexer = TimeToken::lexer(text);
-        let mut parts: SmallVec<[SmallVec<[(TimeToken, Span); 3]>; 2]> = smallvec![SmallVec::new()];
+        let mut parts: SmallVec<[TimeTokens; 2]> = smallvec![SmallVec::new()];
         let mut closed = false;
         let mut junk = None;
         let _ = lexer.next(); // the `<`
@@ -738,7 +740,7 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn time_tokens(&self, span: Span) -> SmallVec<[(TimeToken, Span); 3]> {
+    fn time_tokens(&self, span: Span) -> TimeTokens {
         let text = self.text(span);
         let mut lexer = TimeToken::lexer(text);
         let mut tokens = SmallVec::new();
@@ -862,24 +864,23 @@ fn trimmed_end(tokens: &Tokens, line: Span) -> usize {
 fn split_fields(source: &Source, line: Span, tokens: &Tokens) -> (Fields, Separator) {
     let has_tab = tokens.iter().any(|(t, _)| *t == LineToken::Tab);
     // `O carrot 0` (single spaces, no TAB): the tag is a field of its own.
-    if !has_tab {
-        if let Some(&(LineToken::Text, first)) =
+    if !has_tab
+        && let Some(&(LineToken::Text, first)) =
             tokens.iter().find(|(t, _)| *t != LineToken::Spaces)
-        {
-            let text = source.slice(first);
-            if let Some(space) = text.find(' ').filter(|&i| is_tag(&text[..i])) {
-                let mut split: Tokens = Vec::with_capacity(tokens.len() + 2);
-                for &(token, span) in tokens {
-                    if span == first {
-                        split.push((LineToken::Text, first.sub(0, space)));
-                        split.push((LineToken::Spaces, first.sub(space, space + 1)));
-                        split.push((LineToken::Text, first.sub(space + 1, text.len())));
-                    } else {
-                        split.push((token, span));
-                    }
+    {
+        let text = source.slice(first);
+        if let Some(space) = text.find(' ').filter(|&i| is_tag(&text[..i])) {
+            let mut split: Tokens = Vec::with_capacity(tokens.len() + 2);
+            for &(token, span) in tokens {
+                if span == first {
+                    split.push((LineToken::Text, first.sub(0, space)));
+                    split.push((LineToken::Spaces, first.sub(space, space + 1)));
+                    split.push((LineToken::Text, first.sub(space + 1, text.len())));
+                } else {
+                    split.push((token, span));
                 }
-                return split_fields(source, line, &split);
             }
+            return split_fields(source, line, &split);
         }
     }
     let mut fields = Fields::new();
