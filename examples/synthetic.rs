@@ -1,5 +1,8 @@
-//! Writes a synthetic network: `cargo run --release --example synthetic -- UNITS SEED [FILES] OUT_DIR`.
-//! With FILES > 1 the units are spread over that many files, as a folder of subgraphs.
+//! Writes a synthetic network as a folder of subgraphs:
+//! `cargo run --release --example synthetic -- UNITS SEED FILES OUT_DIR`.
+//!
+//! Like real per-video subgraphs, the duplicates are across files: 30% of the files repeat the
+//! session of another file (as recipes share steps), and units are not copied within a file.
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -15,7 +18,10 @@ fn main() {
     std::fs::create_dir_all(out).expect("create OUT_DIR");
     for f in 0..files {
         let share = units / files + usize::from(f < units % files);
-        let text = foon::synthetic::generate(share, seed.wrapping_add(f as u64));
+        let mut options =
+            foon::synthetic::SyntheticOptions::new(share, seed.wrapping_add((f * 7 / 10) as u64));
+        options.duplicate_fraction = 0.0;
+        let text = foon::synthetic::generate_with(&options);
         std::fs::write(format!("{out}/{f:05}.txt"), text).expect("write");
     }
 }

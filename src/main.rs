@@ -405,7 +405,7 @@ fn merge(
         s.files, s.units_read, s.distinct, s.duplicates, s.dropped
     );
     if other > 0 {
-        eprintln!("({other} other lint warnings in the input; `foon lint` lists them)");
+        eprintln!("({other} other lint warnings in the input; `foon lint` lists them, and more)");
     }
     Ok(0)
 }

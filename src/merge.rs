@@ -8,7 +8,7 @@ use crate::diagnostic::{Diagnostic, Severity};
 use crate::json::{self, JsonContent};
 use crate::lint::{self, LintOptions, vocabulary::Vocabulary};
 use crate::model::{FunctionalUnit, Network, Object, ObjectId, Relation, State, UnitKey};
-use crate::source::{FileId, SourceDb, Span};
+use crate::source::{FileId, SourceDb};
 use rustc_hash::FxHashMap;
 
 /// How much of an object counts for deduplication.
@@ -90,6 +90,17 @@ pub fn merge_with_progress(
     options: &MergeOptions,
     progress: &mut dyn FnMut(usize),
 ) -> Result<Merged, MergeRefused> {
+    use rayon::prelude::*;
+    // Files are read, linted and lowered in parallel, each into a network of its own; they are
+    // then absorbed into one network in path order, so the result does not depend on threads.
+    // In chunks of a few files per thread, so that only a few files' own networks are alive
+    // at once besides the merged one.
+    let sources: Vec<(FileId, &crate::source::Source)> = db.iter().collect();
+    let chunk = 4 * rayon::current_num_threads().max(1);
+    let lint_options = LintOptions {
+        skip_warning_only_rules: true,
+        ..options.lint.clone()
+    };
     let mut reader = Network::new();
     let mut diagnostics = Vec::new();
     let mut id_uses = Vec::new();
@@ -98,71 +109,60 @@ pub fn merge_with_progress(
     let mut dropped = Vec::new();
     let mut refused = false;
     let mut skipped = Vec::new();
-    for (file, source) in db.iter() {
-        progress(file.0 as usize);
-        if lint::is_json(&source.name) {
-            match json::read(source, file, &mut reader) {
-                Ok(JsonContent::Units(units)) => {
-                    for unit in units {
-                        let line = unit.origin.line;
-                        reader.units.push(unit);
-                        read.push((reader.units.len() - 1, Provenance { file, line }));
+    for (index, (file, file_read)) in sources
+        .chunks(chunk)
+        .flat_map(|part| {
+            let reads: Vec<FileRead> = part
+                .par_iter()
+                .map(|&(file, source)| read_file(file, source, &lint_options))
+                .collect();
+            part.iter().map(|(file, _)| *file).zip(reads)
+        })
+        .enumerate()
+    {
+        progress(index);
+        match file_read {
+            FileRead::Skipped => skipped.push(file),
+            FileRead::Refused(d) => {
+                refused |= !options.skip_invalid;
+                diagnostics.push(*d);
+            }
+            FileRead::Units {
+                network,
+                units,
+                linted_diagnostics,
+                ids,
+                words,
+                error_outside,
+            } => {
+                let landed = reader.absorb(network);
+                refused |= error_outside && !options.skip_invalid;
+                for unit in units {
+                    let here = Provenance {
+                        file,
+                        line: unit.line,
+                    };
+                    match (unit.model, unit.has_error) {
+                        (Some(i), false) => {
+                            let index = landed.start + i;
+                            read.push((
+                                index,
+                                Provenance {
+                                    line: reader.units[index].origin.line,
+                                    ..here
+                                },
+                            ));
+                        }
+                        (_, true) if options.skip_invalid => dropped.push(here),
+                        (_, true) => refused = true,
+                        (None, false) => {} // an empty unit: nothing to merge
                     }
                 }
-                Ok(JsonContent::Objects(_)) => skipped.push(file), // a kitchen or goal list
-                Err(d) => {
-                    refused |= !options.skip_invalid;
-                    diagnostics.push(d);
-                }
-            }
-            continue;
-        }
-        if crate::motions::looks_like_rate_file(&source.text) {
-            skipped.push(file);
-            continue;
-        }
-        let linted = lint::check_text(
-            source,
-            file,
-            &mut reader,
-            &options.lint,
-            Some(&mut vocabulary),
-        );
-        id_uses.extend(linted.id_uses);
-        let errors: Vec<Span> = linted
-            .diagnostics
-            .iter()
-            .filter(|d| d.severity == Severity::Error)
-            .map(|d| d.span)
-            .collect();
-        let mut unit_errors = vec![false; linted.units.len()];
-        for span in &errors {
-            match linted
-                .units
-                .iter()
-                .position(|(_, u)| u.start <= span.start && span.start <= u.end)
-            {
-                Some(i) => unit_errors[i] = true,
-                None => refused |= !options.skip_invalid, // an error outside every unit
+                diagnostics.extend(linted_diagnostics);
+                id_uses.extend(ids);
+                vocabulary.absorb(words);
             }
         }
-        for (i, &(model, span)) in linted.units.iter().enumerate() {
-            let line = source.line_col(span.start as usize).0 as u32;
-            let here = Provenance { file, line };
-            match (model, unit_errors[i]) {
-                (Some(index), false) => read.push((
-                    index,
-                    Provenance {
-                        line: reader.units[index].origin.line,
-                        ..here
-                    },
-                )),
-                (_, true) if options.skip_invalid => dropped.push(here),
-                (_, true) => refused = true,
-                (None, false) => {} // an empty unit: nothing to merge
-            }
-        }
-        diagnostics.extend(linted.diagnostics);
     }
     lint::ids::check_run(&id_uses, &mut diagnostics);
     vocabulary.check(&mut diagnostics);
@@ -180,6 +180,94 @@ pub fn merge_with_progress(
     diagnostics.sort_by_key(|d| (d.file, d.span.start, d.code));
     merged.diagnostics = diagnostics;
     Ok(merged)
+}
+
+/// One syntax unit of a file as merge sees it.
+struct UnitRead {
+    model: Option<usize>,
+    has_error: bool,
+    line: u32,
+}
+
+/// What reading one file gives merge.
+enum FileRead {
+    /// A kitchen or goal list, or a success-rate file.
+    Skipped,
+    /// JSON that could not be read.
+    Refused(Box<Diagnostic>),
+    Units {
+        network: Network,
+        units: Vec<UnitRead>,
+        linted_diagnostics: Vec<Diagnostic>,
+        ids: Vec<lint::ids::IdUse>,
+        words: Vocabulary,
+        /// An error outside every unit (e.g. invalid UTF-8 in a comment).
+        error_outside: bool,
+    },
+}
+
+fn read_file(file: FileId, source: &crate::source::Source, options: &LintOptions) -> FileRead {
+    let mut network = Network::new();
+    if lint::is_json(&source.name) {
+        return match json::read(source, file, &mut network) {
+            Ok(JsonContent::Units(list)) => {
+                let units = (0..list.len())
+                    .map(|i| UnitRead {
+                        model: Some(i),
+                        has_error: false,
+                        line: list[i].origin.line,
+                    })
+                    .collect();
+                network.units = list;
+                FileRead::Units {
+                    network,
+                    units,
+                    linted_diagnostics: Vec::new(),
+                    ids: Vec::new(),
+                    words: Vocabulary::default(),
+                    error_outside: false,
+                }
+            }
+            Ok(JsonContent::Objects(_)) => FileRead::Skipped,
+            Err(d) => FileRead::Refused(Box::new(d)),
+        };
+    }
+    if crate::motions::looks_like_rate_file(&source.text) {
+        return FileRead::Skipped;
+    }
+    let mut words = Vocabulary::default();
+    let linted = lint::check_text(source, file, &mut network, options, Some(&mut words));
+    let mut units: Vec<UnitRead> = linted
+        .units
+        .iter()
+        .map(|&(model, span)| UnitRead {
+            model,
+            has_error: false,
+            line: source.line_col(span.start as usize).0 as u32,
+        })
+        .collect();
+    let mut error_outside = false;
+    for d in linted
+        .diagnostics
+        .iter()
+        .filter(|d| d.severity == Severity::Error)
+    {
+        // Unit spans are in order: the unit holding an error is found by binary search.
+        let at = d.span.start;
+        let i = linted.units.partition_point(|(_, u)| u.end < at);
+        match linted.units.get(i) {
+            Some((_, u)) if u.start <= at => units[i].has_error = true,
+            _ => error_outside = true,
+        }
+    }
+    FileRead::Units {
+        network,
+        units,
+        linted_diagnostics: linted.diagnostics,
+        ids: linted.id_uses,
+        words,
+        error_outside,
+    }
 }
 
 /// Keeps the first unit of each key, in order; later copies add to its provenance.

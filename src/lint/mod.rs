@@ -74,6 +74,9 @@ impl LintReport {
 pub struct LintOptions {
     /// The success-rate file (`--motions`): every motion used must have a rate.
     pub rates: Option<crate::motions::RateTable>,
+    /// Skip the rule families that only ever warn (style, units): merge needs the errors, not
+    /// every warning, and these are a fifth of the linting time.
+    pub skip_warning_only_rules: bool,
 }
 
 /// Lints one FOON text file: parse diagnostics plus every per-file rule.
@@ -133,8 +136,10 @@ pub fn check_text(
     structure::check(&input, &mut diagnostics);
     values::check(&input, &mut diagnostics);
     objects::check(&input, &mut diagnostics);
-    units::check(&input, &mut diagnostics);
-    style::check(&input, &mut diagnostics);
+    if !options.skip_warning_only_rules {
+        units::check(&input, &mut diagnostics);
+        style::check(&input, &mut diagnostics);
+    }
     if let Some(rates) = &options.rates {
         motions::check(&input, rates, &mut diagnostics);
     }

@@ -57,6 +57,19 @@ impl Vocabulary {
         }
     }
 
+    /// Adds the counts of another run's part (e.g. one file read on another thread).
+    pub fn absorb(&mut self, other: Vocabulary) {
+        for (kind, map) in other.labels.into_iter().enumerate() {
+            let mine = &mut self.labels[kind];
+            for (label, entry) in map {
+                let slot = mine.entry(label).or_default();
+                slot.count += entry.count;
+                let room = PLACES.saturating_sub(slot.places.len());
+                slot.places.extend(entry.places.into_iter().take(room));
+            }
+        }
+    }
+
     pub fn count_file(&mut self, input: &FileInput) {
         for line in &input.syntax.lines {
             match &line.kind {

@@ -59,3 +59,51 @@ impl Network {
         }
     }
 }
+
+impl Network {
+    /// Moves the units of `other` into this network, re-interning its symbols and objects.
+    /// Returns where they landed in `self.units`. Linear in the size of `other`: each distinct
+    /// symbol and object of `other` is looked up once.
+    pub fn absorb(&mut self, other: Network) -> std::ops::Range<usize> {
+        use super::object::{Object, ObjectId, Relation, State};
+        let symbols: Vec<super::Symbol> = (0..other.symbols.len())
+            .map(|i| {
+                self.symbols
+                    .intern(other.symbols.resolve(super::Symbol(i as u32)))
+            })
+            .collect();
+        let map = |s: super::Symbol| symbols[s.0 as usize];
+        let objects: Vec<ObjectId> = other
+            .objects
+            .iter()
+            .map(|(_, object)| {
+                let states = object
+                    .states
+                    .iter()
+                    .map(|s| State {
+                        name: map(s.name),
+                        relation: match &s.relation {
+                            Relation::None => Relation::None,
+                            Relation::Object(o) => Relation::Object(map(*o)),
+                            Relation::Ingredients(items) => {
+                                let mut items: Vec<_> = items.iter().map(|i| map(*i)).collect();
+                                items.sort_unstable();
+                                Relation::Ingredients(items.into())
+                            }
+                        },
+                    })
+                    .collect();
+                self.objects.intern(Object::new(map(object.label), states))
+            })
+            .collect();
+        let start = self.units.len();
+        for mut unit in other.units {
+            for o in unit.inputs.iter_mut().chain(unit.outputs.iter_mut()) {
+                o.object = objects[o.object.0 as usize];
+            }
+            unit.motion.label = map(unit.motion.label);
+            self.units.push(unit);
+        }
+        start..self.units.len()
+    }
+}
