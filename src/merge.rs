@@ -190,6 +190,7 @@ struct UnitRead {
 }
 
 /// What reading one file gives merge.
+#[allow(clippy::large_enum_variant)] // one per file, short-lived
 enum FileRead {
     /// A kitchen or goal list, or a success-rate file.
     Skipped,
