@@ -210,6 +210,7 @@ fn indexed_subgraphs_use_every_motion_of_the_rate_file_but_wipe() {
     assert_eq!(db.len(), 111);
     let options = LintOptions {
         rates: Some(rates(&root, &mut db)),
+        ..LintOptions::default()
     };
     let report = foon::lint::lint_with(&db, &options);
     check_diagnostics_well_formed(&db, &report.diagnostics);
@@ -237,6 +238,7 @@ fn the_course_network_uses_only_rated_motions() {
     db.add(read_source(&root.join("course/FOON.txt")));
     let options = LintOptions {
         rates: Some(rates(&root, &mut db)),
+        ..LintOptions::default()
     };
     let report = foon::lint::lint_with(&db, &options);
     let f905: Vec<&str> = report
