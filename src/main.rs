@@ -51,6 +51,29 @@ enum Deny {
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum AlgorithmArg {
+    Bfs,
+    Ids,
+    SuccessRate,
+    FewestInputs,
+    Optimal,
+    All,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum CostArg {
+    Steps,
+    Success,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum PlanFormat {
+    Txt,
+    Json,
+    Dot,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum ConvertTo {
     Txt,
     Json,
@@ -121,6 +144,46 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Human)]
         format: Format,
     },
+    /// Plan how to make a goal from the kitchen: a task tree a robot can execute.
+    Plan {
+        /// Merged networks or folders of subgraphs (merged in memory). Default: the bundled examples.
+        #[arg(long, value_name = "PATH")]
+        network: Vec<PathBuf>,
+        /// The kitchen: a JSON array of {label, states, ingredients, container}.
+        #[arg(long, value_name = "FILE")]
+        kitchen: Option<PathBuf>,
+        /// Success-rate file (`motion⇥rate` lines).
+        #[arg(long, value_name = "FILE")]
+        motions: Option<PathBuf>,
+        /// The goal object's label.
+        #[arg(long, conflicts_with = "goals", required_unless_present = "goals")]
+        goal: Option<String>,
+        /// A state of the goal (repeatable); `on [plate]` and `mixed {a,b}` forms are understood.
+        #[arg(long = "state", value_name = "STATE", requires = "goal")]
+        states: Vec<String>,
+        /// An ingredient the goal contains (repeatable).
+        #[arg(long = "ingredient", value_name = "LABEL", requires = "goal")]
+        ingredients: Vec<String>,
+        /// The container the goal is in.
+        #[arg(long, requires = "goal")]
+        container: Option<String>,
+        /// Goals file: a JSON array of {label, states, ingredients, container}.
+        #[arg(long, value_name = "FILE")]
+        goals: Option<PathBuf>,
+        #[arg(long, value_enum, default_value_t = AlgorithmArg::Optimal)]
+        algorithm: AlgorithmArg,
+        /// What `optimal` minimises: units (`steps`) or -ln of the success rates (`success`).
+        #[arg(long, value_enum, default_value_t = CostArg::Steps)]
+        cost: CostArg,
+        #[arg(long, value_enum, default_value_t = PlanFormat::Txt)]
+        format: PlanFormat,
+        /// Write here (atomically); with several goals or `--algorithm all`, a folder.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// List the units skipped for lint errors.
+        #[arg(long)]
+        verbose: bool,
+    },
     /// Convert one subgraph between FOON text and foon's JSON.
     Convert {
         path: PathBuf,
@@ -175,6 +238,41 @@ fn main() -> ExitCode {
             paths,
             format,
         } => motions(&rates, &paths, format, color),
+        Command::Plan {
+            network,
+            kitchen,
+            motions,
+            goal,
+            states,
+            ingredients,
+            container,
+            goals,
+            algorithm,
+            cost,
+            format,
+            output,
+            verbose,
+        } => {
+            let goal = goal.map(|label| foon::json::ObjectRecord {
+                label,
+                states,
+                ingredients,
+                container,
+            });
+            let request = PlanRequest {
+                network,
+                kitchen,
+                motions,
+                goal,
+                goals,
+                algorithm,
+                cost,
+                format,
+                output,
+                verbose,
+            };
+            plan(&request, color)
+        }
         Command::Convert { path, to, output } => convert(&path, to, output.as_deref(), color),
     };
     match result {
@@ -451,6 +549,349 @@ fn motions(rates: &Path, paths: &[PathBuf], format: Format, color: ColorChoice) 
     } else {
         FINDINGS
     })
+}
+
+struct PlanRequest {
+    network: Vec<PathBuf>,
+    kitchen: Option<PathBuf>,
+    motions: Option<PathBuf>,
+    goal: Option<foon::json::ObjectRecord>,
+    goals: Option<PathBuf>,
+    algorithm: AlgorithmArg,
+    cost: CostArg,
+    format: PlanFormat,
+    output: Option<PathBuf>,
+    verbose: bool,
+}
+
+/// Reads a JSON list of `{label, states, ingredients, container}` (a kitchen or goals file).
+fn read_objects(
+    db: &mut SourceDb,
+    path: &Path,
+    color: ColorChoice,
+) -> Result<Result<Vec<foon::json::ObjectRecord>, u8>, InputError> {
+    let id = db.add(workspace::read_source(path)?);
+    let mut scratch = foon::model::Network::new();
+    match foon::json::read(db.get(id), id, &mut scratch) {
+        Ok(foon::json::JsonContent::Objects(list)) => Ok(Ok(list)),
+        Ok(foon::json::JsonContent::Units(_)) => {
+            eprintln!(
+                "error: {} is a subgraph, not a list of objects",
+                path.display()
+            );
+            Ok(Err(USAGE))
+        }
+        Err(d) => {
+            let _ = print_diagnostics(db, &[d], color);
+            Ok(Err(FINDINGS))
+        }
+    }
+}
+
+fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
+    use foon::plan::{Algorithm, Cost, GoalMatch, Outcome, planner::Planner};
+    let mut db = SourceDb::new();
+    let bundled = request.network.is_empty() && request.kitchen.is_none();
+    // The network: merged in memory, invalid units skipped with one warning line.
+    let mut network_db = SourceDb::new();
+    if bundled {
+        for (name, text) in foon::plan::embedded::SUBGRAPHS {
+            network_db.add(foon::Source::new(*name, *text));
+        }
+    } else {
+        if request.network.is_empty() {
+            return Err(
+                "--kitchen needs --network (without both, the bundled examples are used)".into(),
+            );
+        }
+        network_db = workspace::read_sources(&request.network)?;
+        if network_db.is_empty() {
+            return Err(format!("no .txt or .json files in {}", join(&request.network)).into());
+        }
+    }
+    let options = foon::merge::MergeOptions {
+        skip_invalid: true,
+        ..Default::default()
+    };
+    let merged =
+        foon::merge::merge(&network_db, &options).map_err(|_| "the network could not be read")?;
+    if !merged.dropped.is_empty() {
+        eprintln!(
+            "warning: {} units with lint errors skipped (`foon lint` explains them)",
+            merged.dropped.len()
+        );
+        if request.verbose {
+            for p in &merged.dropped {
+                eprintln!("  skipped: {}:{}", network_db.get(p.file).name, p.line);
+            }
+        }
+    }
+    let names: Vec<String> = network_db.iter().map(|(_, s)| s.name.clone()).collect();
+    // The kitchen and the rates.
+    let kitchen = if bundled {
+        let (name, text) = foon::plan::embedded::KITCHEN;
+        let id = db.add(foon::Source::new(name, text));
+        match foon::json::read(db.get(id), id, &mut foon::model::Network::new()) {
+            Ok(foon::json::JsonContent::Objects(list)) => list,
+            _ => return Err("the bundled kitchen does not read".into()),
+        }
+    } else {
+        let Some(path) = &request.kitchen else {
+            return Err("--network needs --kitchen FILE".into());
+        };
+        match read_objects(&mut db, path, color)? {
+            Ok(list) => list,
+            Err(code) => return Ok(code),
+        }
+    };
+    let rates = match (&request.motions, bundled) {
+        (Some(path), _) => {
+            let (table, found) = read_rates(&mut db, path)?;
+            if found.iter().any(|d| d.severity == foon::Severity::Error) {
+                print_diagnostics(&db, &found, color)?;
+                return Ok(FINDINGS);
+            }
+            Some(table)
+        }
+        (None, true) => {
+            let (name, text) = foon::plan::embedded::MOTIONS;
+            let id = db.add(foon::Source::new(name, text));
+            Some(foon::motions::parse_rates(db.get(id), id).0)
+        }
+        (None, false) => None,
+    };
+    let goals: Vec<foon::json::ObjectRecord> = match (&request.goal, &request.goals) {
+        (Some(goal), _) => vec![goal.clone()],
+        (None, Some(path)) => match read_objects(&mut db, path, color)? {
+            Ok(list) => list,
+            Err(code) => return Ok(code),
+        },
+        (None, None) => return Err("give --goal LABEL or --goals FILE".into()),
+    };
+    let algorithms: Vec<Algorithm> = match request.algorithm {
+        AlgorithmArg::Bfs => vec![Algorithm::Bfs],
+        AlgorithmArg::Ids => vec![Algorithm::Ids],
+        AlgorithmArg::SuccessRate => vec![Algorithm::SuccessRate],
+        AlgorithmArg::FewestInputs => vec![Algorithm::FewestInputs],
+        AlgorithmArg::Optimal => vec![Algorithm::Optimal],
+        AlgorithmArg::All => Algorithm::ALL.to_vec(),
+    };
+    let cost = match request.cost {
+        CostArg::Steps => Cost::Steps,
+        CostArg::Success => Cost::Success,
+    };
+    if rates.is_none()
+        && algorithms
+            .iter()
+            .any(|a| a.needs_rates(cost) && request.algorithm != AlgorithmArg::All)
+    {
+        return Err("this algorithm ranks by success rate: give --motions FILE".into());
+    }
+    let mut planner = Planner::new(merged.network, names, &kitchen, rates);
+    let goal_ids: Vec<foon::model::ObjectId> = goals.iter().map(|g| planner.intern(g)).collect();
+    let (problem, reach) = planner.prepare();
+    let names = |f: FileId| planner.name(f);
+    let several = goals.len() > 1 || algorithms.len() > 1;
+    if let (Some(dir), true) = (&request.output, several) {
+        std::fs::create_dir_all(dir).map_err(|error| InputError {
+            path: dir.clone(),
+            error,
+        })?;
+    }
+    let mut exit = 0;
+    let mut stdout = String::new();
+    let mut table = Vec::new();
+    for (record, &wanted) in goals.iter().zip(&goal_ids) {
+        let goal = match foon::plan::resolve_goal(&problem, wanted) {
+            GoalMatch::Found(goal) => goal,
+            GoalMatch::Ambiguous(list) => {
+                eprintln!(
+                    "error: goal `{}` matches {} objects; select one with:",
+                    record.label,
+                    list.len()
+                );
+                for o in list {
+                    eprintln!(
+                        "  foon plan {} ...   # {}",
+                        foon::plan::planner::goal_arguments(problem.network, o),
+                        problem.network.describe(o)
+                    );
+                }
+                return Ok(USAGE);
+            }
+            GoalMatch::NotInNetwork(closest) => {
+                eprintln!(
+                    "error: no unit of the network makes `{}`",
+                    problem.network.describe(wanted)
+                );
+                if !closest.is_empty() {
+                    eprintln!("the closest objects it makes: {}", closest.join("; "));
+                }
+                exit = FINDINGS;
+                continue;
+            }
+        };
+        let description = problem.network.describe(goal);
+        for &algorithm in &algorithms {
+            let rates = planner.rates.as_ref();
+            if algorithm.needs_rates(cost) && rates.is_none() {
+                table.push((
+                    description.clone(),
+                    algorithm,
+                    None,
+                    std::time::Duration::ZERO,
+                ));
+                continue;
+            }
+            let started = std::time::Instant::now();
+            let outcome = foon::plan::plan(&problem, &reach, goal, algorithm, cost, rates, &names);
+            let elapsed = started.elapsed();
+            let text = match (&outcome, request.format) {
+                (_, PlanFormat::Json) => {
+                    serde_json::to_string_pretty(&foon::plan::output::document(
+                        &problem,
+                        &outcome,
+                        &description,
+                        algorithm,
+                        cost,
+                        &names,
+                    ))? + "\n"
+                }
+                (Outcome::Plan(p), PlanFormat::Txt) => {
+                    foon::plan::output::to_text(&problem, p, &description)
+                }
+                (Outcome::Plan(p), PlanFormat::Dot) => {
+                    foon::plan::output::to_dot(&problem, p, &description)
+                }
+                (Outcome::NoPlan(_), _) => String::new(),
+            };
+            match &outcome {
+                Outcome::Plan(p) => {
+                    let success = p.success.map_or_else(|| "unknown".to_string(), format_rate);
+                    eprintln!(
+                        "{}: {} via {}: {} units, {} kitchen items, success {success}, depth {}",
+                        if several { "plan" } else { "plan found" },
+                        description,
+                        algorithm.name(),
+                        p.steps.len(),
+                        p.kitchen_items,
+                        p.depth
+                    );
+                }
+                Outcome::NoPlan(explanation) => {
+                    // Every algorithm agrees when no plan exists: explain once per goal.
+                    if algorithm == algorithms[0] {
+                        eprint!("{}", explanation.to_text(&description));
+                    }
+                    exit = FINDINGS;
+                }
+            }
+            table.push((
+                description.clone(),
+                algorithm,
+                match &outcome {
+                    Outcome::Plan(p) => Some(p.clone()),
+                    _ => None,
+                },
+                elapsed,
+            ));
+            if text.is_empty() {
+                continue;
+            }
+            match (&request.output, several) {
+                (Some(dir), true) => {
+                    let extension = match request.format {
+                        PlanFormat::Txt => "txt",
+                        PlanFormat::Json => "json",
+                        PlanFormat::Dot => "dot",
+                    };
+                    let path = dir.join(format!(
+                        "{}.{}.{extension}",
+                        slug(&record.label),
+                        algorithm.name()
+                    ));
+                    atomic::write_atomically(&path, text.as_bytes()).map_err(|error| {
+                        InputError {
+                            path: path.clone(),
+                            error,
+                        }
+                    })?;
+                }
+                (Some(path), false) => {
+                    atomic::write_atomically(path, text.as_bytes()).map_err(|error| InputError {
+                        path: path.clone(),
+                        error,
+                    })?
+                }
+                (None, _) => stdout.push_str(&text),
+            }
+        }
+    }
+    if request.algorithm == AlgorithmArg::All {
+        println!("{}", comparison_table(&table));
+    } else {
+        print!("{stdout}");
+    }
+    Ok(exit)
+}
+
+type Row = (
+    String,
+    foon::plan::Algorithm,
+    Option<foon::plan::Plan>,
+    std::time::Duration,
+);
+
+/// The seed's comparison: one row per goal and algorithm.
+fn comparison_table(rows: &[Row]) -> String {
+    let mut out = format!(
+        "{:<40} {:<14} {:>6} {:>8} {:>9} {:>6} {:>10}\n",
+        "goal", "algorithm", "units", "kitchen", "success", "depth", "time"
+    );
+    for (goal, algorithm, plan, elapsed) in rows {
+        let goal: String = goal.chars().take(40).collect();
+        match plan {
+            Some(p) => {
+                let success = p.success.map_or_else(|| "-".to_string(), format_rate);
+                out.push_str(&format!(
+                    "{goal:<40} {:<14} {:>6} {:>8} {success:>9} {:>6} {:>8.2}ms\n",
+                    algorithm.name(),
+                    p.steps.len(),
+                    p.kitchen_items,
+                    p.depth,
+                    elapsed.as_secs_f64() * 1000.0
+                ));
+            }
+            None => out.push_str(&format!(
+                "{goal:<40} {:<14} {:>6}\n",
+                algorithm.name(),
+                "none"
+            )),
+        }
+    }
+    out
+}
+
+/// A product of rates: fixed below 1 down to 0.001, scientific after that.
+fn format_rate(rate: f64) -> String {
+    if rate >= 0.001 || rate == 0.0 {
+        format!("{rate:.4}")
+    } else {
+        format!("{rate:.2e}")
+    }
+}
+
+fn slug(label: &str) -> String {
+    label
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
 }
 
 /// A progress bar on stderr, shown only on a terminal and for long inputs.

@@ -13,7 +13,7 @@ pub fn object_from_record(record: &ObjectRecord, network: &mut Network) -> Objec
     let mut states: Vec<State> = record
         .states
         .iter()
-        .map(|s| State::plain(symbols.intern(s)))
+        .map(|s| state_from_text(s, symbols))
         .collect();
     if !record.ingredients.is_empty() {
         let items = record
@@ -30,6 +30,31 @@ pub fn object_from_record(record: &ObjectRecord, network: &mut Network) -> Objec
         });
     }
     network.objects.intern(Object::new(label, states))
+}
+
+/// A state written as text: `chopped`, `on [cutting board]` or `contains {egg,milk}`.
+pub fn state_from_text(text: &str, symbols: &mut Interner) -> State {
+    let text = text.trim();
+    if let Some((name, rest)) = text.split_once(" [")
+        && let Some(object) = rest.strip_suffix(']')
+    {
+        return State {
+            name: symbols.intern(name.trim()),
+            relation: Relation::Object(symbols.intern(object.trim())),
+        };
+    }
+    if let Some((name, rest)) = text.split_once(" {")
+        && let Some(items) = rest.strip_suffix('}')
+    {
+        let items = items
+            .split(',')
+            .map(str::trim)
+            .filter(|i| !i.is_empty())
+            .map(|i| symbols.intern(i))
+            .collect();
+        return State::ingredients(symbols.intern(name.trim()), items);
+    }
+    State::plain(symbols.intern(text))
 }
 
 fn origin(file: FileId) -> Origin {

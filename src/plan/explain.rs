@@ -1,0 +1,227 @@
+//! Why no plan exists: the needed objects nobody can make, nearest to the goal first, with the
+//! kitchen's closest items; and the cycles of objects made only by units that need them.
+
+use super::problem::{Problem, Reach};
+use crate::model::ObjectId;
+use rustc_hash::FxHashMap;
+use std::collections::VecDeque;
+
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Missing {
+    /// The object, described (`egg (whole)`).
+    pub object: String,
+    /// Units between it and the goal.
+    pub distance: u32,
+    /// No unit of the network makes it (otherwise its makers are unusable).
+    pub made_by_none: bool,
+    /// Kitchen items with the same label, described.
+    pub kitchen_has: Vec<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CycleStep {
+    /// The unit's motion and where it was read.
+    pub motion: String,
+    pub file: String,
+    pub line: u32,
+    /// The object it would make, and the object of the cycle it needs.
+    pub makes: String,
+    pub needs: String,
+}
+
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct Explanation {
+    pub missing: Vec<Missing>,
+    pub cycles: Vec<Vec<CycleStep>>,
+}
+
+/// How many missing objects and cycles an explanation lists at most.
+const LIMIT: usize = 12;
+
+/// Explains an unreachable goal. `names` gives each file's name for the cycle steps.
+pub fn explain(
+    problem: &Problem,
+    reach: &Reach,
+    goal: ObjectId,
+    names: &dyn Fn(crate::source::FileId) -> String,
+) -> Explanation {
+    let network = problem.network;
+    // Breadth-first from the goal over unreachable objects: each one's makers' unreachable needs.
+    let mut distance: FxHashMap<ObjectId, u32> = FxHashMap::default();
+    let mut queue = VecDeque::from([goal]);
+    distance.insert(goal, 0);
+    let mut missing = Vec::new();
+    while let Some(o) = queue.pop_front() {
+        let d = distance[&o];
+        let makers = &problem.producers[o.0 as usize];
+        let is_leaf = makers.iter().all(|&s| {
+            reach.step_depth[s as usize] == super::problem::UNREACHABLE
+                && problem.steps[s as usize]
+                    .needs
+                    .iter()
+                    .all(|n| reach.reachable(*n))
+        });
+        if makers.is_empty() || is_leaf {
+            missing.push((o, d, makers.is_empty()));
+        }
+        for &s in makers {
+            for &n in &problem.steps[s as usize].needs {
+                if !reach.reachable(n) && !distance.contains_key(&n) {
+                    distance.insert(n, d + 1);
+                    queue.push_back(n);
+                }
+            }
+        }
+    }
+    let label_of = |o: ObjectId| network.object(o).label;
+    let missing = missing
+        .into_iter()
+        .filter(|&(_, _, none)| none)
+        .take(LIMIT)
+        .map(|(o, distance, made_by_none)| Missing {
+            object: network.describe(o),
+            distance,
+            made_by_none,
+            kitchen_has: problem
+                .kitchen_items
+                .iter()
+                .filter(|&&k| label_of(k) == label_of(o))
+                .map(|&k| network.describe(k))
+                .collect(),
+        })
+        .collect();
+    Explanation {
+        missing,
+        cycles: cycles(problem, reach, goal, names),
+    }
+}
+
+/// A depth-first search frame: an object, its (step, need) edges, the next edge to follow.
+type Frame = (ObjectId, Vec<(u32, ObjectId)>, usize);
+
+/// Cycles among the unreachable objects above the goal: depth-first search with colours; each
+/// back edge closes a cycle, reported unit by unit.
+fn cycles(
+    problem: &Problem,
+    reach: &Reach,
+    goal: ObjectId,
+    names: &dyn Fn(crate::source::FileId) -> String,
+) -> Vec<Vec<CycleStep>> {
+    let network = problem.network;
+    #[derive(Clone, Copy, PartialEq)]
+    enum Colour {
+        White,
+        Grey,
+        Black,
+    }
+    let mut colour: FxHashMap<ObjectId, Colour> = FxHashMap::default();
+    // The path: (object, step used to reach the next object).
+    let mut path: Vec<(ObjectId, u32)> = Vec::new();
+    let mut found = Vec::new();
+    // Explicit stack of (object, iterator position over its (step, need) edges).
+    let edges = |o: ObjectId| -> Vec<(u32, ObjectId)> {
+        problem.producers[o.0 as usize]
+            .iter()
+            .flat_map(|&s| {
+                problem.steps[s as usize]
+                    .needs
+                    .iter()
+                    .filter(|n| !reach.reachable(**n))
+                    .map(move |&n| (s, n))
+            })
+            .collect()
+    };
+    let mut stack: Vec<Frame> = vec![(goal, edges(goal), 0)];
+    colour.insert(goal, Colour::Grey);
+    while let Some((o, list, i)) = stack.last_mut() {
+        if *i >= list.len() || found.len() >= LIMIT {
+            colour.insert(*o, Colour::Black);
+            stack.pop();
+            path.pop();
+            continue;
+        }
+        let (step, next) = list[*i];
+        *i += 1;
+        let o = *o;
+        match colour.get(&next).copied().unwrap_or(Colour::White) {
+            Colour::White => {
+                path.push((o, step));
+                colour.insert(next, Colour::Grey);
+                let e = edges(next);
+                stack.push((next, e, 0));
+            }
+            Colour::Grey => {
+                // `next` is on the path: the cycle runs from it to `o`, then back by `step`.
+                let mut cycle: Vec<(ObjectId, u32, ObjectId)> = Vec::new();
+                let start = path.iter().position(|(p, _)| *p == next);
+                if let Some(start) = start {
+                    for w in start..path.len() {
+                        let (from, s) = path[w];
+                        let to = if w + 1 < path.len() { path[w + 1].0 } else { o };
+                        cycle.push((from, s, to));
+                    }
+                }
+                cycle.push((o, step, next));
+                found.push(
+                    cycle
+                        .into_iter()
+                        .map(|(makes, s, needs)| {
+                            let unit = &network.units[problem.steps[s as usize].unit];
+                            CycleStep {
+                                motion: network.symbols.resolve(unit.motion.label).to_string(),
+                                file: names(unit.origin.file),
+                                line: unit.origin.line,
+                                makes: network.describe(makes),
+                                needs: network.describe(needs),
+                            }
+                        })
+                        .collect(),
+                );
+            }
+            Colour::Black => {}
+        }
+    }
+    found
+}
+
+impl Explanation {
+    pub fn to_text(&self, goal: &str) -> String {
+        use std::fmt::Write;
+        let mut out = format!("no plan makes {goal} from this kitchen\n");
+        if !self.missing.is_empty() {
+            out.push_str("\nneeded, but neither in the kitchen nor made by any unit (nearest to the goal first):\n");
+            for m in &self.missing {
+                let _ = write!(
+                    out,
+                    "  {} ({} unit{} from the goal)",
+                    m.object,
+                    m.distance,
+                    if m.distance == 1 { "" } else { "s" }
+                );
+                if m.kitchen_has.is_empty() {
+                    out.push_str("; the kitchen has nothing of that label\n");
+                } else {
+                    let _ = writeln!(out, "; kitchen has {}", m.kitchen_has.join(", "));
+                }
+            }
+        }
+        for (i, cycle) in self.cycles.iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "\ncycle {}: these objects are made only by units that need them in turn:",
+                i + 1
+            );
+            for step in cycle {
+                let _ = writeln!(
+                    out,
+                    "  {}:{}: `{}` makes {} but needs {}",
+                    step.file, step.line, step.motion, step.makes, step.needs
+                );
+            }
+        }
+        if self.missing.is_empty() && self.cycles.is_empty() {
+            out.push_str("(every unit that makes it needs something that cannot be had)\n");
+        }
+        out
+    }
+}
