@@ -105,7 +105,7 @@ pub fn plan(
             (choices, Some(limit))
         }
         Algorithm::Optimal => {
-            let solved = optimal::solve(problem, cost, rates);
+            let solved = optimal::solve_until(problem, cost, rates, Some(goal));
             if !solved.cost[goal.0 as usize].is_finite() {
                 // Reachable, but only through units without a rate under `--cost success`.
                 return Outcome::NoPlan(explain::Explanation::default());

@@ -56,8 +56,43 @@ pub struct Optimal {
     pub best: Vec<Option<u32>>,
 }
 
+/// Least costs of every object (with `goal`, stops as soon as the goal is settled: costs settle
+/// in increasing order, so nothing settled later can change it).
 pub fn solve(problem: &Problem, cost: Cost, rates: Option<&RateTable>) -> Optimal {
+    solve_until(problem, cost, rates, None)
+}
+
+pub fn solve_until(
+    problem: &Problem,
+    cost: Cost,
+    rates: Option<&RateTable>,
+    goal: Option<ObjectId>,
+) -> Optimal {
     let objects = problem.kitchen.len();
+    // With a goal, only the steps above it matter: the makers of the goal, of their needs, and
+    // so on. The rest of a large network is never touched.
+    let relevant: Option<Vec<bool>> = goal.map(|goal| {
+        let mut step_seen = vec![false; problem.steps.len()];
+        let mut object_seen = vec![false; objects];
+        let mut stack = vec![goal];
+        object_seen[goal.0 as usize] = true;
+        while let Some(o) = stack.pop() {
+            if problem.kitchen[o.0 as usize] {
+                continue;
+            }
+            for &s in &problem.producers[o.0 as usize] {
+                if !std::mem::replace(&mut step_seen[s as usize], true) {
+                    for &n in &problem.steps[s as usize].needs {
+                        if !std::mem::replace(&mut object_seen[n.0 as usize], true) {
+                            stack.push(n);
+                        }
+                    }
+                }
+            }
+        }
+        step_seen
+    });
+    let relevant_step = |s: u32| relevant.as_ref().is_none_or(|r| r[s as usize]);
     let mut settled = vec![false; objects];
     let mut tentative = vec![f64::INFINITY; objects];
     let mut best: Vec<Option<u32>> = vec![None; objects];
@@ -93,7 +128,7 @@ pub fn solve(problem: &Problem, cost: Cost, rates: Option<&RateTable>) -> Optima
         }
     };
     for s in 0..problem.steps.len() as u32 {
-        if missing[s as usize] == 0 {
+        if missing[s as usize] == 0 && relevant_step(s) {
             offer(s, &acc, &mut tentative, &mut best, &mut heap, &settled);
         }
     }
@@ -103,7 +138,13 @@ pub fn solve(problem: &Problem, cost: Cost, rates: Option<&RateTable>) -> Optima
             continue;
         }
         settled[i] = true;
+        if Some(o) == goal {
+            break;
+        }
         for &s in &problem.consumers[i] {
+            if !relevant_step(s) {
+                continue;
+            }
             let si = s as usize;
             acc[si] += c;
             missing[si] -= 1;

@@ -1,0 +1,168 @@
+//! Planning speed. (1) Every course goal × every algorithm in one process, load included:
+//! read and merge `course/FOON.txt`, read the kitchen, goals and rates, build the planning
+//! graph and its fixpoint, resolve and plan all 25 goals with the five algorithms. Needs
+//! FOON_CORPUS. (2) One query on a 1,000,000-unit synthetic network after loading: the
+//! planning graph and fixpoint for its kitchen, then one optimal and one bfs plan.
+//! Run with `FOON_CORPUS=../shared/corpus cargo bench --bench plan`.
+
+use criterion::Criterion;
+use foon::plan::{Algorithm, Cost, GoalMatch, Outcome, Problem, Reach, planner::Planner};
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+fn read_objects(path: &Path) -> Vec<foon::json::ObjectRecord> {
+    serde_json::from_str(&std::fs::read_to_string(path).expect("read")).expect("a list of objects")
+}
+
+/// Load, merge, plan everything; returns the number of plans found.
+fn course_all(course: &Path) -> usize {
+    let db = foon::workspace::read_sources(&[course.join("FOON.txt")]).expect("network");
+    let options = foon::merge::MergeOptions {
+        skip_invalid: true,
+        ..Default::default()
+    };
+    let merged = foon::merge::merge(&db, &options).expect("merges");
+    let kitchen = read_objects(&course.join("kitchen.json"));
+    let goals = read_objects(&course.join("goal_nodes.json"));
+    let rates_source = foon::workspace::read_source(&course.join("motion.txt")).expect("rates");
+    let (rates, _) = foon::motions::parse_rates(&rates_source, foon::FileId(1));
+    let names = vec!["FOON.txt".to_string()];
+    let mut planner = Planner::new(merged.network, names, &kitchen, Some(rates));
+    let ids: Vec<_> = goals.iter().map(|g| planner.intern(g)).collect();
+    let (problem, reach) = planner.prepare();
+    let names = |_| String::new();
+    let mut found = 0;
+    for id in ids {
+        let GoalMatch::Found(goal) = foon::plan::resolve_goal(&problem, id) else {
+            continue;
+        };
+        for algorithm in Algorithm::ALL {
+            if let Outcome::Plan(_) = foon::plan::plan(
+                &problem,
+                &reach,
+                goal,
+                algorithm,
+                Cost::Steps,
+                planner.rates.as_ref(),
+                &names,
+            ) {
+                found += 1;
+            }
+        }
+    }
+    found
+}
+
+fn main() {
+    let mut criterion = Criterion::default()
+        .configure_from_args()
+        .sample_size(20)
+        .measurement_time(Duration::from_secs(5));
+    match std::env::var_os("FOON_CORPUS")
+        .map(PathBuf::from)
+        .filter(|p| p.is_dir())
+    {
+        Some(corpus) => {
+            let course = corpus.join("course");
+            eprintln!(
+                "course: {} plans of 25 goals x 5 algorithms",
+                course_all(&course)
+            );
+            criterion.bench_function("course: 25 goals x 5 algorithms, load included", |b| {
+                b.iter(|| black_box(course_all(&course)))
+            });
+        }
+        None => eprintln!("course bench skipped: set FOON_CORPUS to the corpus folder"),
+    }
+
+    // A 1,000,000-unit synthetic network; its kitchen is every input no earlier unit made.
+    let text = foon::synthetic::generate(1_000_000, 11);
+    let mut db = foon::SourceDb::new();
+    db.add(foon::Source::new("synthetic.txt", text));
+    let merged =
+        foon::merge::merge(&db, &Default::default()).expect("synthetic networks lint clean");
+    let network = merged.network;
+    // The kitchen: every input no earlier unit has made (the sessions' starting objects).
+    let mut made = std::collections::HashSet::new();
+    let mut kitchen = Vec::new();
+    for unit in &network.units {
+        kitchen.extend(unit.input_ids().filter(|o| !made.contains(o)));
+        made.extend(unit.output_ids());
+    }
+    kitchen.sort_unstable();
+    kitchen.dedup();
+    let goal = network.units.last().expect("units").outputs[0].object;
+    eprintln!(
+        "synthetic: {} distinct units, {} kitchen items",
+        network.units.len(),
+        kitchen.len()
+    );
+    let names = |_| String::new();
+    criterion.bench_function(
+        "synthetic 1M units: graph + fixpoint + optimal + bfs",
+        |b| {
+            b.iter(|| {
+                let problem = Problem::new(&network, &kitchen);
+                let reach = Reach::compute(&problem);
+                let a = foon::plan::plan(
+                    &problem,
+                    &reach,
+                    goal,
+                    Algorithm::Optimal,
+                    Cost::Steps,
+                    None,
+                    &names,
+                );
+                let b = foon::plan::plan(
+                    &problem,
+                    &reach,
+                    goal,
+                    Algorithm::Bfs,
+                    Cost::Steps,
+                    None,
+                    &names,
+                );
+                black_box((matches!(a, Outcome::Plan(_)), matches!(b, Outcome::Plan(_))))
+            })
+        },
+    );
+    let problem = Problem::new(&network, &kitchen);
+    let reach = Reach::compute(&problem);
+    criterion.bench_function("synthetic 1M units: one bfs query on a built graph", |b| {
+        b.iter(|| {
+            black_box(matches!(
+                foon::plan::plan(
+                    &problem,
+                    &reach,
+                    goal,
+                    Algorithm::Bfs,
+                    Cost::Steps,
+                    None,
+                    &names
+                ),
+                Outcome::Plan(_)
+            ))
+        })
+    });
+    criterion.bench_function(
+        "synthetic 1M units: one optimal query on a built graph",
+        |b| {
+            b.iter(|| {
+                black_box(matches!(
+                    foon::plan::plan(
+                        &problem,
+                        &reach,
+                        goal,
+                        Algorithm::Optimal,
+                        Cost::Steps,
+                        None,
+                        &names
+                    ),
+                    Outcome::Plan(_)
+                ))
+            })
+        },
+    );
+    criterion.final_summary();
+}
