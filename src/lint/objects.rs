@@ -4,6 +4,7 @@ use super::FileInput;
 use crate::diagnostic::Diagnostic;
 use crate::source::Span;
 use crate::syntax::ast::{LineKind, ObjectSyntax, StateLine, StateValue};
+use rustc_hash::FxHashMap;
 
 /// Plain states that exclude each other on one object.
 const OPPOSITES: &[(&str, &str)] = &[
@@ -29,7 +30,7 @@ struct StateView<'a> {
     value: Option<Value<'a>>,
 }
 
-#[derive(PartialEq, Eq)]
+#[derive(PartialEq, Eq, Hash, Clone)]
 enum Value<'a> {
     Object(&'a str),
     Ingredients(Vec<&'a str>),
@@ -38,6 +39,9 @@ enum Value<'a> {
 fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnostic>) {
     let lines = &input.syntax.lines;
     let mut states: Vec<StateView> = Vec::with_capacity(object.states.len());
+    // Index maps, so that an object with thousands of states is still checked in linear time.
+    let mut seen: FxHashMap<(&str, Option<Value>), usize> = FxHashMap::default();
+    let mut with_value: FxHashMap<&str, usize> = FxHashMap::default();
     for &index in &object.states {
         let LineKind::State(state) = &lines[index].kind else {
             continue;
@@ -59,9 +63,9 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
             name: input.text(name),
             value,
         };
-        if let Some(first) = states
-            .iter()
-            .find(|s| s.name == view.name && s.value == view.value)
+        if let Some(first) = seen
+            .get(&(view.name, view.value.clone()))
+            .map(|&i| &states[i])
         {
             out.push(
                 input
@@ -76,10 +80,12 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
             );
             continue;
         }
-        if let Some(first) = states
-            .iter()
-            .find(|s| s.name == view.name && s.value.is_some() && view.value.is_some())
-        {
+        let first_with_value = view
+            .value
+            .as_ref()
+            .and_then(|_| with_value.get(view.name))
+            .map(|&i| &states[i]);
+        if let Some(first) = first_with_value {
             out.push(
                 input
                     .diagnostic(
@@ -92,6 +98,10 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
                     .with_note("an object has one value per relation")
                     .with_help("keep the one that is true after this step"),
             );
+        }
+        seen.insert((view.name, view.value.clone()), states.len());
+        if view.value.is_some() {
+            with_value.entry(view.name).or_insert(states.len());
         }
         states.push(view);
     }
@@ -139,9 +149,14 @@ fn check_ingredients(input: &FileInput, state: &StateLine, out: &mut Vec<Diagnos
     let Some(StateValue::Ingredients { items, .. }) = &state.value else {
         return;
     };
-    for (i, item) in items.iter().enumerate() {
+    let mut first_of: FxHashMap<&str, Span> = FxHashMap::default();
+    for item in items {
         let name = input.text(*item);
-        if let Some(first) = items[..i].iter().find(|s| input.text(**s) == name) {
+        if let Some(first) = first_of.get(name).copied().or_else(|| {
+            first_of.insert(name, *item);
+            None
+        }) {
+            let first = &first;
             out.push(
                 input
                     .diagnostic("F404", *item, format!("ingredient `{name}` listed twice"))
@@ -156,8 +171,13 @@ fn check_ingredients(input: &FileInput, state: &StateLine, out: &mut Vec<Diagnos
 fn check_duplicate_objects(input: &FileInput, out: &mut Vec<Diagnostic>) {
     for unit in input.model_units() {
         for list in [&unit.inputs, &unit.outputs] {
-            for (i, object) in list.iter().enumerate() {
-                if let Some(first) = list[..i].iter().find(|o| o.object == object.object) {
+            let mut first_of: FxHashMap<crate::model::ObjectId, &crate::model::UnitObject> =
+                FxHashMap::default();
+            for object in list.iter() {
+                if let Some(first) = first_of.get(&object.object).copied().or_else(|| {
+                    first_of.insert(object.object, object);
+                    None
+                }) {
                     let side = if std::ptr::eq(list, &unit.inputs) {
                         "inputs"
                     } else {
