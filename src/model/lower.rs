@@ -1,7 +1,7 @@
 //! Lowering: from the syntax tree of one file to model units in a [`Network`].
 
 use super::network::Network;
-use super::object::{Object, State};
+use super::object::State;
 use super::unit::*;
 use crate::source::{FileId, Source, Span};
 use crate::syntax::ast::*;
@@ -133,7 +133,7 @@ fn lower_object(
             }
         });
     }
-    let id = network.objects.intern(Object::new(label, states));
+    let id = network.objects.intern_parts(label, &mut states);
     let flag = line.flag.map(|s| source.slice(s));
     let moves = match flag {
         Some("1") => Some(true),

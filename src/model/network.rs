@@ -65,7 +65,7 @@ impl Network {
     /// Returns where they landed in `self.units`. Linear in the size of `other`: each distinct
     /// symbol and object of `other` is looked up once.
     pub fn absorb(&mut self, other: Network) -> std::ops::Range<usize> {
-        use super::object::{Object, ObjectId, Relation, State};
+        use super::object::{ObjectId, Relation, State};
         let symbols: Vec<super::Symbol> = (0..other.symbols.len())
             .map(|i| {
                 self.symbols
@@ -93,7 +93,10 @@ impl Network {
                         },
                     })
                     .collect();
-                self.objects.intern(Object::new(map(object.label), states))
+                {
+                    let mut states = states;
+                    self.objects.intern_parts(map(object.label), &mut states)
+                }
             })
             .collect();
         let start = self.units.len();

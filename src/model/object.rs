@@ -2,7 +2,6 @@
 //! get the same [`ObjectId`], whatever order their states were written in.
 
 use super::interner::{Interner, Symbol};
-use rustc_hash::FxHashMap;
 
 /// What a state relates its object to.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -70,26 +69,80 @@ impl Object {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ObjectId(pub u32);
 
-/// The hash-consing table of objects.
-#[derive(Debug, Default, Clone)]
+/// The hash-consing table of objects. Lookups hash the label and the sorted states directly,
+/// so finding an object that is already there allocates nothing.
+#[derive(Default, Clone)]
 pub struct ObjectTable {
-    map: FxHashMap<Object, ObjectId>,
+    table: hashbrown::HashTable<ObjectId>,
     objects: Vec<Object>,
+}
+
+impl std::fmt::Debug for ObjectTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ObjectTable")
+            .field("objects", &self.objects)
+            .finish()
+    }
+}
+
+fn hash_parts(label: Symbol, states: &[State]) -> u64 {
+    use std::hash::{BuildHasher, Hash, Hasher};
+    let mut hasher = rustc_hash::FxBuildHasher.build_hasher();
+    label.hash(&mut hasher);
+    states.hash(&mut hasher);
+    hasher.finish()
 }
 
 impl ObjectTable {
     pub fn intern(&mut self, object: Object) -> ObjectId {
-        if let Some(&id) = self.map.get(&object) {
+        let hash = hash_parts(object.label, &object.states);
+        if let Some(&id) = self
+            .table
+            .find(hash, |id| self.objects[id.0 as usize] == object)
+        {
             return id;
         }
+        self.insert(hash, object)
+    }
+
+    /// Interns the object of `label` and `states`; sorts and deduplicates `states` in place and
+    /// copies them only when the object is new.
+    pub fn intern_parts(&mut self, label: Symbol, states: &mut Vec<State>) -> ObjectId {
+        states.sort_unstable();
+        states.dedup();
+        let hash = hash_parts(label, states);
+        let objects = &self.objects;
+        if let Some(&id) = self.table.find(hash, |id| {
+            let o = &objects[id.0 as usize];
+            o.label == label && *o.states == **states
+        }) {
+            return id;
+        }
+        self.insert(
+            hash,
+            Object {
+                label,
+                states: states.as_slice().into(),
+            },
+        )
+    }
+
+    fn insert(&mut self, hash: u64, object: Object) -> ObjectId {
         let id = ObjectId(self.objects.len() as u32);
-        self.objects.push(object.clone());
-        self.map.insert(object, id);
+        self.objects.push(object);
+        let objects = &self.objects;
+        self.table.insert_unique(hash, id, |id| {
+            let o = &objects[id.0 as usize];
+            hash_parts(o.label, &o.states)
+        });
         id
     }
 
     pub fn find(&self, object: &Object) -> Option<ObjectId> {
-        self.map.get(object).copied()
+        let hash = hash_parts(object.label, &object.states);
+        self.table
+            .find(hash, |id| self.objects[id.0 as usize] == *object)
+            .copied()
     }
 
     pub fn get(&self, id: ObjectId) -> &Object {
