@@ -3,6 +3,10 @@
 //! `FOON_CORPUS=../shared/corpus cargo bench --bench corpus`; without the variable (or when it
 //! names no folder) the bench says so and measures nothing.
 
+/// The allocator of the `foon` binary, so the numbers are the binary's.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use criterion::{Criterion, Throughput};
 use std::hint::black_box;
 use std::path::PathBuf;

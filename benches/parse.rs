@@ -2,6 +2,10 @@
 //! `foon::synthetic`). Run with `cargo bench --bench parse`; the numbers are in
 //! docs/performance.md.
 
+/// The allocator of the `foon` binary, so the numbers are the binary's.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use foon::model::Network;
 use foon::synthetic::{self, SyntheticOptions};

@@ -5,6 +5,10 @@
 //! planning graph and fixpoint for its kitchen, then one optimal and one bfs plan.
 //! Run with `FOON_CORPUS=../shared/corpus cargo bench --bench plan`.
 
+/// The allocator of the `foon` binary, so the numbers are the binary's.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use criterion::Criterion;
 use foon::plan::{Algorithm, Cost, GoalMatch, Outcome, Problem, Reach, planner::Planner};
 use std::hint::black_box;

@@ -701,6 +701,8 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
     let mut exit = 0;
     let mut stdout = String::new();
     let mut table = Vec::new();
+    // Output file names: the goal's label, numbered when two goals share it.
+    let mut stems: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
     for (record, &wanted) in goals.iter().zip(&goal_ids) {
         let goal = match foon::plan::resolve_goal(&problem, wanted) {
             GoalMatch::Found(goal) => goal,
@@ -732,13 +734,24 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
             }
         };
         let description = problem.network.describe(goal);
+        let mut explained: Option<String> = None;
+        let file_stem = {
+            let stem = slug(&record.label);
+            let count = stems.entry(stem.clone()).or_insert(0usize);
+            *count += 1;
+            if *count == 1 {
+                stem
+            } else {
+                format!("{stem}-{count}")
+            }
+        };
         for &algorithm in &algorithms {
             let rates = planner.rates.as_ref();
             if algorithm.needs_rates(cost) && rates.is_none() {
                 table.push((
                     description.clone(),
                     algorithm,
-                    None,
+                    Err("needs --motions"),
                     std::time::Duration::ZERO,
                 ));
                 continue;
@@ -769,19 +782,23 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
                 Outcome::Plan(p) => {
                     let success = p.success.map_or_else(|| "unknown".to_string(), format_rate);
                     eprintln!(
-                        "{}: {} via {}: {} units, {} kitchen items, success {success}, depth {}",
+                        "{}: {} via {}: {} units, {} kitchen items, success {success}, depth {}, tree cost {:.3} ({})",
                         if several { "plan" } else { "plan found" },
                         description,
                         algorithm.name(),
                         p.steps.len(),
                         p.kitchen_items,
-                        p.depth
+                        p.depth,
+                        p.cost,
+                        foon::plan::output::cost_name(cost)
                     );
                 }
                 Outcome::NoPlan(explanation) => {
-                    // Every algorithm agrees when no plan exists: explain once per goal.
-                    if algorithm == algorithms[0] {
-                        eprint!("{}", explanation.to_text(&description));
+                    // The heuristics agree when no plan exists: each explanation is printed once.
+                    let text = explanation.to_text(&description);
+                    if explained.as_deref() != Some(text.as_str()) {
+                        eprint!("{text}");
+                        explained = Some(text);
                     }
                     exit = FINDINGS;
                 }
@@ -790,8 +807,8 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
                 description.clone(),
                 algorithm,
                 match &outcome {
-                    Outcome::Plan(p) => Some(p.clone()),
-                    _ => None,
+                    Outcome::Plan(p) => Ok(p.clone()),
+                    _ => Err("none"),
                 },
                 elapsed,
             ));
@@ -805,11 +822,7 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
                         PlanFormat::Json => "json",
                         PlanFormat::Dot => "dot",
                     };
-                    let path = dir.join(format!(
-                        "{}.{}.{extension}",
-                        slug(&record.label),
-                        algorithm.name()
-                    ));
+                    let path = dir.join(format!("{}.{}.{extension}", file_stem, algorithm.name()));
                     atomic::write_atomically(&path, text.as_bytes()).map_err(|error| {
                         InputError {
                             path: path.clone(),
@@ -838,7 +851,7 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
 type Row = (
     String,
     foon::plan::Algorithm,
-    Option<foon::plan::Plan>,
+    Result<foon::plan::Plan, &'static str>,
     std::time::Duration,
 );
 
@@ -851,7 +864,7 @@ fn comparison_table(rows: &[Row]) -> String {
     for (goal, algorithm, plan, elapsed) in rows {
         let goal: String = goal.chars().take(40).collect();
         match plan {
-            Some(p) => {
+            Ok(p) => {
                 let success = p.success.map_or_else(|| "-".to_string(), format_rate);
                 out.push_str(&format!(
                     "{goal:<40} {:<14} {:>6} {:>8} {success:>9} {:>6} {:>8.2}ms\n",
@@ -862,11 +875,7 @@ fn comparison_table(rows: &[Row]) -> String {
                     elapsed.as_secs_f64() * 1000.0
                 ));
             }
-            None => out.push_str(&format!(
-                "{goal:<40} {:<14} {:>6}\n",
-                algorithm.name(),
-                "none"
-            )),
+            Err(why) => out.push_str(&format!("{goal:<40} {:<14} {why}\n", algorithm.name())),
         }
     }
     out

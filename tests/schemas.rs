@@ -13,6 +13,7 @@ const SCHEMAS: &[&str] = &[
     "subgraph",
     "lint-report",
     "motions-report",
+    "plan",
 ];
 
 fn root() -> PathBuf {
@@ -483,4 +484,325 @@ fn corpus_kitchen_and_goals_validate() {
     for file in ["course/kitchen.json", "course/goal_nodes.json"] {
         assert_valid("kitchen", &read_json(&corpus.join(file)), file);
     }
+}
+
+/// Runs `foon plan ... --format json` and returns (exit code, the document).
+fn plan_document(args: &[&str]) -> (i32, Value) {
+    let mut all = vec!["plan"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--format", "json"]);
+    let (code, stdout) = run(&all);
+    let document = serde_json::from_str(&stdout)
+        .unwrap_or_else(|e| panic!("foon {all:?} printed no JSON document ({e}):\n{stdout}"));
+    (code, document)
+}
+
+/// What every plan document with a plan satisfies beyond its schema.
+fn assert_plan_consistent(document: &Value, what: &str) {
+    assert_eq!(document["status"], json!("plan"), "{what}: {document:#}");
+    let units = document["units"].as_array().unwrap();
+    let totals = &document["totals"];
+    assert_eq!(
+        totals["units"].as_u64(),
+        Some(units.len() as u64),
+        "{what}: totals.units is the number of units"
+    );
+    assert!(
+        units.len() as u64 >= totals["depth"].as_u64().unwrap(),
+        "{what}: a chain of units is no longer than the plan"
+    );
+    if let Some(cost) = totals["cost"].as_f64()
+        && document["cost_model"] == json!("steps")
+    {
+        assert!(
+            cost >= units.len() as f64,
+            "{what}: the tree cost counts every unit at least once"
+        );
+    }
+}
+
+#[test]
+fn plan_json_on_the_bundled_data_validates() {
+    let what = "`foon plan --goal \"scrambled eggs\" --format json`";
+    let (code, document) = plan_document(&["--goal", "scrambled eggs"]);
+    assert_valid("plan", &document, what);
+    assert_eq!(code, 0, "{what} finds a plan: {document:#}");
+    assert_plan_consistent(&document, what);
+    assert_eq!(
+        document["goal"],
+        json!("scrambled eggs (cooked, on [plate])")
+    );
+    assert_eq!(document["algorithm"], json!("optimal"));
+    assert_eq!(document["cost_model"], json!("steps"));
+    assert!(document.get("explanation").is_none());
+    let units = document["units"].as_array().unwrap();
+    assert!(!units.is_empty());
+    // The last unit makes the goal; every unit says where it was read.
+    let last = units.last().unwrap();
+    assert!(
+        last["outputs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|o| o["label"] == json!("scrambled eggs")),
+        "{what}: the last unit makes the goal: {last:#}"
+    );
+    for unit in units {
+        let source = &unit["sources"][0];
+        assert!(
+            source["file"]
+                .as_str()
+                .is_some_and(|f| f.starts_with("subgraphs/")),
+            "{what}: {unit:#}"
+        );
+    }
+
+    // Every algorithm and both cost models write documents of the same shape.
+    for algorithm in ["bfs", "ids", "success-rate", "fewest-inputs", "optimal"] {
+        for cost in ["steps", "success"] {
+            let args = [
+                "--goal",
+                "scrambled eggs",
+                "--algorithm",
+                algorithm,
+                "--cost",
+                cost,
+            ];
+            let what = format!("`foon plan {}`", args.join(" "));
+            let (code, document) = plan_document(&args);
+            assert_valid("plan", &document, &what);
+            assert_eq!(code, 0, "{what}: {document:#}");
+            assert_plan_consistent(&document, &what);
+            assert_eq!(document["algorithm"], json!(algorithm));
+            assert_eq!(document["cost_model"], json!(cost));
+            assert!(
+                document["totals"]["success_rate"].is_f64(),
+                "{what}: the bundled rates cover every motion"
+            );
+        }
+    }
+}
+
+#[test]
+fn plan_json_for_a_goal_in_the_kitchen_validates() {
+    let what = "`foon plan --goal stove --state off --format json`";
+    let (code, document) = plan_document(&["--goal", "stove", "--state", "off"]);
+    assert_valid("plan", &document, what);
+    assert_eq!(code, 0, "{what}: {document:#}");
+    assert_eq!(document["units"], json!([]));
+    assert_eq!(
+        document["totals"],
+        json!({"units": 0, "kitchen_items": 0, "success_rate": 1.0, "depth": 0, "cost": 0.0})
+    );
+}
+
+/// The plan schema rejects documents that break its rules, on small documents that differ from a
+/// good one in one field.
+#[test]
+fn plan_schema_rejects_what_foon_never_writes() {
+    let unit = json!({
+        "inputs": [{"label": "egg", "moves": true, "states": [{"name": "whole"}]}],
+        "motion": {"label": "crack"},
+        "outputs": [{"label": "egg", "states": [{"name": "cracked"}]}],
+        "sources": [{"file": "a.txt", "line": 2}]
+    });
+    let totals =
+        json!({"units": 1, "kitchen_items": 1, "success_rate": 0.3, "depth": 1, "cost": 1.0});
+    let explanation = json!({
+        "missing": [{"object": "egg (whole)", "distance": 1, "made_by_none": true, "kitchen_has": []}],
+        "cycles": [[
+            {"motion": "knead", "file": "a.txt", "line": 2, "makes": "dough", "needs": "batter"},
+            {"motion": "mix", "file": "a.txt", "line": 9, "makes": "batter", "needs": "dough"}
+        ]]
+    });
+    let plan = |units: Value, totals: Value| {
+        json!({"goal": "egg (cracked)", "algorithm": "bfs", "cost_model": "steps",
+               "status": "plan", "units": units, "totals": totals})
+    };
+    let no_plan = |units: Value, explanation: Value| {
+        json!({"goal": "egg (cracked)", "algorithm": "optimal", "cost_model": "success",
+               "status": "no-plan", "units": units, "explanation": explanation})
+    };
+    let mut with_cost_null = totals.clone();
+    with_cost_null["cost"] = Value::Null;
+    with_cost_null["success_rate"] = Value::Null;
+    let mut without_sources = unit.clone();
+    without_sources.as_object_mut().unwrap().remove("sources");
+    let mut two_sources = unit.clone();
+    two_sources["sources"] = json!([{"file": "a.txt", "line": 2}, {"file": "b.txt", "line": 7}]);
+    let mut rate_above_one = totals.clone();
+    rate_above_one["success_rate"] = json!(1.5);
+    let mut one_step_cycle = explanation.clone();
+    one_step_cycle["cycles"] = json!([[explanation["cycles"][0][0].clone()]]);
+    let mut plan_with_explanation = plan(json!([unit.clone()]), totals.clone());
+    plan_with_explanation["explanation"] = explanation.clone();
+    let mut unknown_algorithm = plan(json!([unit.clone()]), totals.clone());
+    unknown_algorithm["algorithm"] = json!("dfs");
+    let cases: Vec<(Value, bool)> = vec![
+        (plan(json!([unit.clone()]), totals.clone()), true),
+        (plan(json!([]), totals.clone()), true),
+        (plan(json!([unit.clone()]), with_cost_null), true),
+        (no_plan(json!([]), explanation.clone()), true),
+        (
+            no_plan(json!([]), json!({"missing": [], "cycles": []})),
+            true,
+        ),
+        (plan(json!([unit.clone()]), Value::Null), false),
+        (plan(json!([without_sources]), totals.clone()), false),
+        (plan(json!([two_sources]), totals.clone()), false),
+        (plan(json!([unit.clone()]), rate_above_one), false),
+        (plan_with_explanation, false),
+        (unknown_algorithm, false),
+        (no_plan(json!([unit.clone()]), explanation.clone()), false),
+        (no_plan(json!([]), one_step_cycle), false),
+        (no_plan(json!([]), Value::Null), false),
+    ];
+    for (index, (instance, accepted)) in cases.iter().enumerate() {
+        let what = format!("plan case {index}: {instance}");
+        if *accepted {
+            assert_valid("plan", instance, &what);
+        } else {
+            assert_invalid("plan", instance, &what);
+        }
+    }
+}
+
+#[test]
+fn corpus_plan_json_validates() {
+    let Some(corpus) = corpus() else { return };
+    let course = corpus.join("course");
+    let network = course.join("FOON.txt");
+    let kitchen = course.join("kitchen.json");
+    let motions = course.join("motion.txt");
+    let base = [
+        "--network",
+        network.to_str().unwrap(),
+        "--kitchen",
+        kitchen.to_str().unwrap(),
+        "--motions",
+        motions.to_str().unwrap(),
+    ];
+    let with = |goal: &[&'static str], extra: &[&'static str]| -> Vec<String> {
+        base.iter()
+            .chain(goal)
+            .chain(extra)
+            .map(|s| s.to_string())
+            .collect()
+    };
+    // A goal of course/goal_nodes.json with a plan, under every algorithm.
+    let macaroni = [
+        "--goal",
+        "macaroni",
+        "--state",
+        "cooked",
+        "--container",
+        "pot",
+    ];
+    for algorithm in ["bfs", "ids", "success-rate", "fewest-inputs", "optimal"] {
+        let args = with(&macaroni, &["--algorithm", algorithm]);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let what = format!("`foon plan` for macaroni with {algorithm} on the course data");
+        let (code, document) = plan_document(&args);
+        assert_valid("plan", &document, &what);
+        assert_eq!(code, 0, "{what}: {document:#}");
+        assert_plan_consistent(&document, &what);
+        assert_eq!(document["goal"], json!("macaroni (cooked, in [pot])"));
+        assert!(document["totals"]["success_rate"].is_f64());
+    }
+
+    // Whipped cream in the mixing bowl has no plan with the course kitchen: the explanation names
+    // an object no unit makes and a cycle, unit by unit, in FOON.txt.
+    let whipped = [
+        "--goal",
+        "whipped cream",
+        "--state",
+        "whipped",
+        "--state",
+        "creamy",
+        "--container",
+        "mixing bowl",
+    ];
+    for algorithm in ["bfs", "optimal"] {
+        let args = with(&whipped, &["--algorithm", algorithm]);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let what = format!("`foon plan` for whipped cream with {algorithm} on the course data");
+        let (code, document) = plan_document(&args);
+        assert_valid("plan", &document, &what);
+        assert_eq!(code, 1, "{what}: no plan exits 1: {document:#}");
+        assert_eq!(document["status"], json!("no-plan"));
+        assert_eq!(document["units"], json!([]));
+        assert!(document.get("totals").is_none());
+        let explanation = &document["explanation"];
+        let missing = explanation["missing"].as_array().unwrap();
+        assert!(!missing.is_empty(), "{what}: {explanation:#}");
+        assert!(missing.iter().all(|m| m["made_by_none"] == json!(true)));
+        let cycles = explanation["cycles"].as_array().unwrap();
+        assert!(!cycles.is_empty(), "{what}: {explanation:#}");
+        for cycle in cycles {
+            let steps = cycle.as_array().unwrap();
+            for (i, step) in steps.iter().enumerate() {
+                assert!(step["file"].as_str().unwrap().ends_with("FOON.txt"));
+                assert!(step["line"].as_u64().unwrap() > 0);
+                // Each unit needs what the next one makes, and the last what the first makes.
+                let next = &steps[(i + 1) % steps.len()];
+                assert_eq!(step["needs"], next["makes"], "{what}: {cycle:#}");
+            }
+        }
+    }
+}
+
+#[test]
+fn corpus_plan_json_for_every_course_goal_validates() {
+    let Some(corpus) = corpus() else { return };
+    let course = corpus.join("course");
+    let dir = tempfile::tempdir().unwrap();
+    let (code, _table) = run(&[
+        "plan",
+        "--network",
+        course.join("FOON.txt").to_str().unwrap(),
+        "--kitchen",
+        course.join("kitchen.json").to_str().unwrap(),
+        "--motions",
+        course.join("motion.txt").to_str().unwrap(),
+        "--goals",
+        course.join("goal_nodes.json").to_str().unwrap(),
+        "--algorithm",
+        "all",
+        "--format",
+        "json",
+        "-o",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1, "some course goals have no plan");
+    let goals = read_json(&course.join("goal_nodes.json"));
+    let goals = goals.as_array().unwrap().len();
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    assert_eq!(
+        files.len(),
+        goals * 5,
+        "one document per goal and algorithm"
+    );
+    let validator = validator("plan");
+    let mut no_plan = std::collections::BTreeSet::new();
+    for file in &files {
+        let document = read_json(file);
+        if let Some(e) = validator.iter_errors(&document).next() {
+            panic!("{}: at {}: {e}", file.display(), e.instance_path());
+        }
+        if document["status"] == json!("no-plan") {
+            no_plan.insert(document["goal"].as_str().unwrap().to_string());
+        } else {
+            assert_plan_consistent(&document, &file.display().to_string());
+        }
+    }
+    // docs/planning.md reports these two as the course goals without a plan.
+    let labels: Vec<&str> = no_plan
+        .iter()
+        .map(|g| g.split(" (").next().unwrap())
+        .collect();
+    assert_eq!(labels, ["fried rice", "whipped cream"], "{no_plan:?}");
 }

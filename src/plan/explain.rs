@@ -33,6 +33,9 @@ pub struct CycleStep {
 pub struct Explanation {
     pub missing: Vec<Missing>,
     pub cycles: Vec<Vec<CycleStep>>,
+    /// Any other reason, e.g. only units without a success rate make the goal.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
 }
 
 /// How many missing objects and cycles an explanation lists at most.
@@ -54,15 +57,8 @@ pub fn explain(
     while let Some(o) = queue.pop_front() {
         let d = distance[&o];
         let makers = &problem.producers[o.0 as usize];
-        let is_leaf = makers.iter().all(|&s| {
-            reach.step_depth[s as usize] == super::problem::UNREACHABLE
-                && problem.steps[s as usize]
-                    .needs
-                    .iter()
-                    .all(|n| reach.reachable(*n))
-        });
-        if makers.is_empty() || is_leaf {
-            missing.push((o, d, makers.is_empty()));
+        if makers.is_empty() {
+            missing.push((o, d, true));
         }
         for &s in makers {
             for &n in &problem.steps[s as usize].needs {
@@ -93,6 +89,7 @@ pub fn explain(
     Explanation {
         missing,
         cycles: cycles(problem, reach, goal, names),
+        note: None,
     }
 }
 
@@ -189,7 +186,7 @@ impl Explanation {
         use std::fmt::Write;
         let mut out = format!("no plan makes {goal} from this kitchen\n");
         if !self.missing.is_empty() {
-            out.push_str("\nneeded, but neither in the kitchen nor made by any unit (nearest to the goal first):\n");
+            out.push_str("\nneeded, but neither in the kitchen nor made by a unit that does not need it (nearest to the goal first):\n");
             for m in &self.missing {
                 let _ = write!(
                     out,
@@ -219,7 +216,9 @@ impl Explanation {
                 );
             }
         }
-        if self.missing.is_empty() && self.cycles.is_empty() {
+        if let Some(note) = &self.note {
+            let _ = writeln!(out, "{note}");
+        } else if self.missing.is_empty() && self.cycles.is_empty() {
             out.push_str("(every unit that makes it needs something that cannot be had)\n");
         }
         out

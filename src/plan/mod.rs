@@ -108,7 +108,14 @@ pub fn plan(
             let solved = optimal::solve_until(problem, cost, rates, Some(goal));
             if !solved.cost[goal.0 as usize].is_finite() {
                 // Reachable, but only through units without a rate under `--cost success`.
-                return Outcome::NoPlan(explain::Explanation::default());
+                return Outcome::NoPlan(explain::Explanation {
+                    note: Some(
+                        "the goal can be made, but only through units whose motion has no success rate: \
+                         give those motions rates, or plan with `--cost steps`"
+                            .into(),
+                    ),
+                    ..explain::Explanation::default()
+                });
             }
             (solved.choices(problem, goal), None)
         }

@@ -15,7 +15,9 @@ use std::collections::BinaryHeap;
 pub enum Cost {
     /// One per unit.
     Steps,
-    /// `-ln(rate)` per unit: the least cost is the highest product of success rates.
+    /// `-ln(rate)` per unit: the least cost is the highest product of success rates over the
+    /// plan *tree*, where a unit needed twice counts twice (so the product over the distinct
+    /// units of the plan may be lower than another plan's).
     Success,
 }
 
