@@ -50,4 +50,20 @@ fn main() {
         };
         println!("{} {:?}: {size} units", algorithm.name(), t.elapsed());
     }
+    // Repeated, for profiling (`FOON_REPEAT=20`).
+    let repeat: usize = std::env::var("FOON_REPEAT")
+        .ok()
+        .and_then(|r| r.parse().ok())
+        .unwrap_or(0);
+    for _ in 0..repeat {
+        std::hint::black_box(foon::plan::plan(
+            &problem,
+            &reach,
+            goal,
+            Algorithm::Optimal,
+            Cost::Steps,
+            None,
+            &names,
+        ));
+    }
 }

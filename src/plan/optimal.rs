@@ -120,9 +120,9 @@ pub fn solve_until(
         if !c.is_finite() {
             return;
         }
-        for &o in &problem.steps[step as usize].makes {
+        for &o in &problem.steps[step as usize].produces {
             let i = o.0 as usize;
-            if !settled[i] && c < tentative[i] && problem.producers[i].contains(&step) {
+            if !settled[i] && c < tentative[i] {
                 tentative[i] = c;
                 best[i] = Some(step);
                 heap.push(Entry(c, o));

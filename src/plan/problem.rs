@@ -18,6 +18,8 @@ pub struct Step {
     pub needs: Vec<ObjectId>,
     /// Distinct output objects.
     pub makes: Vec<ObjectId>,
+    /// The outputs it can be used to make: `makes` less what it needs itself.
+    pub produces: Vec<ObjectId>,
 }
 
 #[derive(Debug, Clone)]
@@ -51,11 +53,14 @@ impl<'n> Problem<'n> {
             makes.sort_unstable();
             makes.dedup();
             let step = steps.len() as u32;
-            for &o in &makes {
-                // A unit never counts as a way to make what it needs itself.
-                if needs.binary_search(&o).is_err() {
-                    producers[o.0 as usize].push(step);
-                }
+            // A unit never counts as a way to make what it needs itself.
+            let produces: Vec<ObjectId> = makes
+                .iter()
+                .copied()
+                .filter(|o| needs.binary_search(o).is_err())
+                .collect();
+            for &o in &produces {
+                producers[o.0 as usize].push(step);
             }
             for &o in &needs {
                 consumers[o.0 as usize].push(step);
@@ -64,6 +69,7 @@ impl<'n> Problem<'n> {
                 unit: index,
                 needs,
                 makes,
+                produces,
             });
         }
         let mut present = vec![false; objects];
@@ -195,10 +201,9 @@ impl Reach {
             for &s in &ready {
                 let s = s as usize;
                 step_depth[s] = deepest[s] + 1;
-                for &o in &problem.steps[s].makes {
+                for &o in &problem.steps[s].produces {
                     let slot = &mut object_depth[o.0 as usize];
-                    if *slot == UNREACHABLE && problem.producers[o.0 as usize].contains(&(s as u32))
-                    {
+                    if *slot == UNREACHABLE {
                         *slot = depth;
                         frontier.push(o);
                     }
