@@ -21,13 +21,20 @@ pub enum Cost {
     Success,
 }
 
-/// The weight of one step under a cost model; `None` when it cannot be used (no rate).
+/// The cost under `--cost success` of a unit whose motion has no rate (or a rate of 0): far
+/// above any rated plan (a rate of 0.01 costs 4.6), so such units are used only where nothing
+/// else makes an object, and the plan still exists (its success rate is then reported unknown).
+pub const UNRATED_COST: f64 = 1.0e6;
+
+/// The weight of one step under a cost model.
 pub fn weight(problem: &Problem, step: u32, cost: Cost, rates: Option<&RateTable>) -> Option<f64> {
     match cost {
         Cost::Steps => Some(1.0),
-        Cost::Success => motion_rate(problem, step, rates)
-            .filter(|r| *r > 0.0)
-            .map(|r| -r.ln()),
+        Cost::Success => Some(
+            motion_rate(problem, step, rates)
+                .filter(|r| *r > 0.0)
+                .map_or(UNRATED_COST, |r| -r.ln()),
+        ),
     }
 }
 
