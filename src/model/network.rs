@@ -65,7 +65,7 @@ impl Network {
     /// Returns where they landed in `self.units`. Linear in the size of `other`: each distinct
     /// symbol and object of `other` is looked up once.
     pub fn absorb(&mut self, other: Network) -> std::ops::Range<usize> {
-        use super::object::{ObjectId, Relation, State};
+        use super::object::{ObjectId, Relation};
         let symbols: Vec<super::Symbol> = (0..other.symbols.len())
             .map(|i| {
                 self.symbols
@@ -73,30 +73,28 @@ impl Network {
             })
             .collect();
         let map = |s: super::Symbol| symbols[s.0 as usize];
+        // The other network is consumed: its states are remapped in place, so an object costs
+        // one hash lookup and no allocation unless it is new here.
         let objects: Vec<ObjectId> = other
             .objects
-            .iter()
-            .map(|(_, object)| {
-                let states = object
-                    .states
-                    .iter()
-                    .map(|s| State {
-                        name: map(s.name),
-                        relation: match &s.relation {
-                            Relation::None => Relation::None,
-                            Relation::Object(o) => Relation::Object(map(*o)),
-                            Relation::Ingredients(items) => {
-                                let mut items: Vec<_> = items.iter().map(|i| map(*i)).collect();
-                                items.sort_unstable();
-                                Relation::Ingredients(items.into())
+            .into_objects()
+            .into_iter()
+            .map(|object| {
+                let mut states = object.states.into_vec();
+                for state in &mut states {
+                    state.name = map(state.name);
+                    match &mut state.relation {
+                        Relation::None => {}
+                        Relation::Object(o) => *o = map(*o),
+                        Relation::Ingredients(items) => {
+                            for i in items.iter_mut() {
+                                *i = map(*i);
                             }
-                        },
-                    })
-                    .collect();
-                {
-                    let mut states = states;
-                    self.objects.intern_parts(map(object.label), &mut states)
+                            items.sort_unstable();
+                        }
+                    }
                 }
+                self.objects.intern_parts(map(object.label), &mut states)
             })
             .collect();
         let start = self.units.len();

@@ -138,6 +138,11 @@ impl ObjectTable {
         id
     }
 
+    /// The objects, in id order (the table is consumed).
+    pub fn into_objects(self) -> Vec<Object> {
+        self.objects
+    }
+
     pub fn find(&self, object: &Object) -> Option<ObjectId> {
         let hash = hash_parts(object.label, &object.states);
         self.table

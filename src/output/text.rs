@@ -7,11 +7,27 @@ use std::fmt::Write;
 
 /// Appends one unit, preceded by its comment lines (e.g. `# from: file:line`), closed by `//`.
 pub fn write_unit(out: &mut String, unit: &FunctionalUnit, network: &Network, comments: &[String]) {
+    write_unit_cached(out, unit, network, comments, &mut StateCache::default());
+}
+
+/// The state lines of each object, rendered once: networks repeat objects across many units.
+#[derive(Default)]
+pub struct StateCache {
+    lines: Vec<Option<Box<str>>>,
+}
+
+fn write_unit_cached(
+    out: &mut String,
+    unit: &FunctionalUnit,
+    network: &Network,
+    comments: &[String],
+    cache: &mut StateCache,
+) {
     for comment in comments {
         let _ = writeln!(out, "# {comment}");
     }
     for object in &unit.inputs {
-        write_object(out, object, network);
+        write_object(out, object, network, cache);
     }
     let m = &unit.motion;
     out.push_str("M\t");
@@ -51,12 +67,12 @@ pub fn write_unit(out: &mut String, unit: &FunctionalUnit, network: &Network, co
     }
     out.push('\n');
     for object in &unit.outputs {
-        write_object(out, object, network);
+        write_object(out, object, network, cache);
     }
     out.push_str("//\n");
 }
 
-fn write_object(out: &mut String, object: &UnitObject, network: &Network) {
+fn write_object(out: &mut String, object: &UnitObject, network: &Network, cache: &mut StateCache) {
     let symbols = &network.symbols;
     let model = network.object(object.object);
     out.push_str("O\t");
@@ -73,6 +89,19 @@ fn write_object(out: &mut String, object: &UnitObject, network: &Network) {
         out.push_str("\t!");
     }
     out.push('\n');
+    let index = object.object.0 as usize;
+    if cache.lines.len() <= index {
+        cache
+            .lines
+            .resize(network.objects.len().max(index + 1), None);
+    }
+    let lines = cache.lines[index].get_or_insert_with(|| state_lines(model, network).into());
+    out.push_str(lines);
+}
+
+/// `S⇥state` lines of an object, in alphabetical order.
+fn state_lines(model: &crate::model::Object, network: &Network) -> String {
+    let symbols = &network.symbols;
     let mut states: Vec<String> = model
         .states
         .iter()
@@ -90,11 +119,13 @@ fn write_object(out: &mut String, object: &UnitObject, network: &Network) {
         })
         .collect();
     states.sort_unstable();
+    let mut out = String::new();
     for state in states {
         out.push_str("S\t");
         out.push_str(&state);
         out.push('\n');
     }
+    out
 }
 
 /// A whole network or subgraph: header comments, a leading `//`, then the units.
@@ -108,8 +139,9 @@ pub fn write_units<'a>(
         let _ = writeln!(out, "# {line}");
     }
     out.push_str("//\n");
+    let mut cache = StateCache::default();
     for (unit, comments) in units {
-        write_unit(&mut out, unit, network, &comments);
+        write_unit_cached(&mut out, unit, network, &comments, &mut cache);
     }
     out
 }
