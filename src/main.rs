@@ -454,7 +454,7 @@ fn merge(
     bar.set_position(0);
     bar.set_message("merging");
     let result =
-        foon::merge::merge_with_progress(&db, &options, &mut |n| bar.set_position(n as u64 + 1));
+        foon::merge::merge_with_progress(&db, &options, &mut |n| bar.set_position(n as u64));
     bar.finish_and_clear();
     let merged = match result {
         Ok(merged) => merged,

@@ -93,77 +93,47 @@ pub fn merge_with_progress(
     use rayon::prelude::*;
     // Files are read, linted and lowered in parallel, each into a network of its own; they are
     // then absorbed into one network in path order, so the result does not depend on threads.
-    // In chunks of a few files per thread, so that only a few files' own networks are alive
-    // at once besides the merged one.
+    // In chunks of a few files per thread, so that only a few files' own networks are alive at
+    // once besides the merged one; one chunk is absorbed while the next is read.
     let sources: Vec<(FileId, &crate::source::Source)> = db.iter().collect();
     let chunk = 4 * rayon::current_num_threads().max(1);
     let lint_options = LintOptions {
         skip_warning_only_rules: true,
         ..options.lint.clone()
     };
-    let mut reader = Network::new();
-    let mut diagnostics = Vec::new();
-    let mut id_uses = Vec::new();
-    let mut vocabulary = Vocabulary::default();
-    let mut read: Vec<(usize, Provenance)> = Vec::new();
-    let mut dropped = Vec::new();
-    let mut refused = false;
-    let mut skipped = Vec::new();
-    for (index, (file, file_read)) in sources
-        .chunks(chunk)
-        .flat_map(|part| {
-            let reads: Vec<FileRead> = part
-                .par_iter()
-                .map(|&(file, source)| read_file(file, source, &lint_options))
-                .collect();
-            part.iter().map(|(file, _)| *file).zip(reads)
-        })
-        .enumerate()
-    {
-        progress(index);
-        match file_read {
-            FileRead::Skipped => skipped.push(file),
-            FileRead::Refused(d) => {
-                refused |= !options.skip_invalid;
-                diagnostics.push(*d);
-            }
-            FileRead::Units {
-                network,
-                units,
-                linted_diagnostics,
-                ids,
-                words,
-                error_outside,
-            } => {
-                let landed = reader.absorb(network);
-                refused |= error_outside && !options.skip_invalid;
-                for unit in units {
-                    let here = Provenance {
-                        file,
-                        line: unit.line,
-                    };
-                    match (unit.model, unit.has_error) {
-                        (Some(i), false) => {
-                            let index = landed.start + i;
-                            read.push((
-                                index,
-                                Provenance {
-                                    line: reader.units[index].origin.line,
-                                    ..here
-                                },
-                            ));
-                        }
-                        (_, true) if options.skip_invalid => dropped.push(here),
-                        (_, true) => refused = true,
-                        (None, false) => {} // an empty unit: nothing to merge
-                    }
+    let read_chunk = |part: &[(FileId, &crate::source::Source)]| -> Vec<(FileId, FileRead)> {
+        part.par_iter()
+            .map(|&(file, source)| (file, read_file(file, source, &lint_options)))
+            .collect()
+    };
+    let mut state = Absorbed::default();
+    let mut pending: Vec<(FileId, FileRead)> = Vec::new();
+    let mut absorbed = 0;
+    for part in sources.chunks(chunk).map(Some).chain(std::iter::once(None)) {
+        let ready = std::mem::take(&mut pending);
+        let count = ready.len();
+        let ((), next) = rayon::join(
+            || {
+                for (file, file_read) in ready {
+                    state.absorb(file, file_read, options.skip_invalid);
                 }
-                diagnostics.extend(linted_diagnostics);
-                id_uses.extend(ids);
-                vocabulary.absorb(words);
-            }
-        }
+            },
+            || part.map(read_chunk).unwrap_or_default(),
+        );
+        absorbed += count;
+        progress(absorbed);
+        pending = next;
     }
+    let Absorbed {
+        reader,
+        mut diagnostics,
+        id_uses,
+        vocabulary,
+        read,
+        dropped,
+        refused,
+        skipped,
+    } = state;
     lint::ids::check_run(&id_uses, &mut diagnostics);
     vocabulary.check(&mut diagnostics);
     if refused {
@@ -180,6 +150,62 @@ pub fn merge_with_progress(
     diagnostics.sort_by_key(|d| (d.file, d.span.start, d.code));
     merged.diagnostics = diagnostics;
     Ok(merged)
+}
+
+/// What merge has gathered from the files absorbed so far.
+#[derive(Default)]
+struct Absorbed {
+    reader: Network,
+    diagnostics: Vec<Diagnostic>,
+    id_uses: Vec<lint::ids::IdUse>,
+    vocabulary: Vocabulary,
+    /// Units to deduplicate: index in `reader.units` and where the copy was read.
+    read: Vec<(usize, Provenance)>,
+    dropped: Vec<Provenance>,
+    refused: bool,
+    skipped: Vec<FileId>,
+}
+
+impl Absorbed {
+    fn absorb(&mut self, file: FileId, file_read: FileRead, skip_invalid: bool) {
+        match file_read {
+            FileRead::Skipped => self.skipped.push(file),
+            FileRead::Refused(d) => {
+                self.refused |= !skip_invalid;
+                self.diagnostics.push(*d);
+            }
+            FileRead::Units {
+                network,
+                units,
+                linted_diagnostics,
+                ids,
+                words,
+                error_outside,
+            } => {
+                let landed = self.reader.absorb(network);
+                self.refused |= error_outside && !skip_invalid;
+                for unit in units {
+                    let here = Provenance {
+                        file,
+                        line: unit.line,
+                    };
+                    match (unit.model, unit.has_error) {
+                        (Some(i), false) => {
+                            let index = landed.start + i;
+                            let line = self.reader.units[index].origin.line;
+                            self.read.push((index, Provenance { line, ..here }));
+                        }
+                        (_, true) if skip_invalid => self.dropped.push(here),
+                        (_, true) => self.refused = true,
+                        (None, false) => {} // an empty unit: nothing to merge
+                    }
+                }
+                self.diagnostics.extend(linted_diagnostics);
+                self.id_uses.extend(ids);
+                self.vocabulary.absorb(words);
+            }
+        }
+    }
 }
 
 /// One syntax unit of a file as merge sees it.
@@ -278,17 +304,26 @@ fn deduplicate(
     level: Level,
     diagnostics: &mut Vec<Diagnostic>,
 ) -> Merged {
-    let mut coarse = Coarsener::new(level, &reader);
+    use rayon::prelude::*;
+    // Keys are computed in parallel (at level 3; the coarser levels memoise objects as they go).
+    let keys: Vec<UnitKey> = match level {
+        Level::Full => read
+            .par_iter()
+            .map(|&(index, _)| reader.units[index].key())
+            .collect(),
+        _ => {
+            let mut coarse = Coarsener::new(level, &reader);
+            read.iter()
+                .map(|&(index, _)| reader.units[index].key_with(|id| coarse.map(id, &reader)))
+                .collect()
+        }
+    };
     let mut kept: FxHashMap<UnitKey, usize> = FxHashMap::default();
     kept.reserve(read.len());
     let mut keep: Vec<usize> = Vec::new();
     let mut sources: Vec<Vec<Provenance>> = Vec::new();
-    for &(index, provenance) in read {
+    for (&(index, provenance), key) in read.iter().zip(keys) {
         let unit = &reader.units[index];
-        let key = match level {
-            Level::Full => unit.key(),
-            _ => unit.key_with(|id| coarse.map(id, &reader)),
-        };
         match kept.get(&key) {
             Some(&slot) => {
                 report_conflicts(&reader.units[keep[slot]], unit, &reader, diagnostics);
