@@ -234,7 +234,7 @@ enum FileRead {
 }
 
 fn read_file(file: FileId, source: &crate::source::Source, options: &LintOptions) -> FileRead {
-    let mut network = Network::new();
+    let mut network = Network::with_capacity(source.line_starts().len());
     if lint::is_json(&source.name) {
         return match json::read(source, file, &mut network) {
             Ok(JsonContent::Units(list)) => {
@@ -270,7 +270,7 @@ fn read_file(file: FileId, source: &crate::source::Source, options: &LintOptions
         .map(|&(model, span)| UnitRead {
             model,
             has_error: false,
-            line: source.line_col(span.start as usize).0 as u32,
+            line: source.line_index(span.start as usize) as u32 + 1,
         })
         .collect();
     let mut error_outside = false;

@@ -36,10 +36,15 @@ enum Value<'a> {
     Ingredients(Vec<&'a str>),
 }
 
+/// Lists up to this long are checked by direct comparison, longer ones through a hash map.
+const SMALL: usize = 16;
+
 fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnostic>) {
     let lines = &input.syntax.lines;
     let mut states: Vec<StateView> = Vec::with_capacity(object.states.len());
-    // Index maps, so that an object with thousands of states is still checked in linear time.
+    // Index maps for objects with many states, so that even thousands are checked in linear
+    // time; a few states are compared directly (cheaper than hashing).
+    let indexed = object.states.len() > SMALL;
     let mut seen: FxHashMap<(&str, Option<Value>), usize> = FxHashMap::default();
     let mut with_value: FxHashMap<&str, usize> = FxHashMap::default();
     for &index in &object.states {
@@ -63,10 +68,15 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
             name: input.text(name),
             value,
         };
-        if let Some(first) = seen
-            .get(&(view.name, view.value.clone()))
-            .map(|&i| &states[i])
-        {
+        let same = if indexed {
+            seen.get(&(view.name, view.value.clone()))
+                .map(|&i| &states[i])
+        } else {
+            states
+                .iter()
+                .find(|s| s.name == view.name && s.value == view.value)
+        };
+        if let Some(first) = same {
             out.push(
                 input
                     .diagnostic(
@@ -80,11 +90,13 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
             );
             continue;
         }
-        let first_with_value = view
-            .value
-            .as_ref()
-            .and_then(|_| with_value.get(view.name))
-            .map(|&i| &states[i]);
+        let first_with_value = match (&view.value, indexed) {
+            (None, _) => None,
+            (Some(_), true) => with_value.get(view.name).map(|&i| &states[i]),
+            (Some(_), false) => states
+                .iter()
+                .find(|s| s.name == view.name && s.value.is_some()),
+        };
         if let Some(first) = first_with_value {
             out.push(
                 input
@@ -99,9 +111,11 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
                     .with_help("keep the one that is true after this step"),
             );
         }
-        seen.insert((view.name, view.value.clone()), states.len());
-        if view.value.is_some() {
-            with_value.entry(view.name).or_insert(states.len());
+        if indexed {
+            seen.insert((view.name, view.value.clone()), states.len());
+            if view.value.is_some() {
+                with_value.entry(view.name).or_insert(states.len());
+            }
         }
         states.push(view);
     }
@@ -109,6 +123,15 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
 }
 
 fn check_contradictions(input: &FileInput, states: &[StateView], out: &mut Vec<Diagnostic>) {
+    // Most objects have none of the states concerned: one pass decides that.
+    let concerned =
+        |name: &str| name == "empty" || OPPOSITES.iter().any(|(a, b)| *a == name || *b == name);
+    if !states
+        .iter()
+        .any(|s| s.value.is_none() && concerned(s.name))
+    {
+        return;
+    }
     let plain = |name: &str| states.iter().find(|s| s.value.is_none() && s.name == name);
     if let Some(empty) = plain("empty")
         && let Some(contains) = states
@@ -150,12 +173,17 @@ fn check_ingredients(input: &FileInput, state: &StateLine, out: &mut Vec<Diagnos
         return;
     };
     let mut first_of: FxHashMap<&str, Span> = FxHashMap::default();
-    for item in items {
+    for (i, item) in items.iter().enumerate() {
         let name = input.text(*item);
-        if let Some(first) = first_of.get(name).copied().or_else(|| {
-            first_of.insert(name, *item);
-            None
-        }) {
+        let first = if items.len() > SMALL {
+            first_of.get(name).copied().or_else(|| {
+                first_of.insert(name, *item);
+                None
+            })
+        } else {
+            items[..i].iter().find(|s| input.text(**s) == name).copied()
+        };
+        if let Some(first) = first {
             let first = &first;
             out.push(
                 input
@@ -173,11 +201,16 @@ fn check_duplicate_objects(input: &FileInput, out: &mut Vec<Diagnostic>) {
         for list in [&unit.inputs, &unit.outputs] {
             let mut first_of: FxHashMap<crate::model::ObjectId, &crate::model::UnitObject> =
                 FxHashMap::default();
-            for object in list.iter() {
-                if let Some(first) = first_of.get(&object.object).copied().or_else(|| {
-                    first_of.insert(object.object, object);
-                    None
-                }) {
+            for (i, object) in list.iter().enumerate() {
+                let first = if list.len() > SMALL {
+                    first_of.get(&object.object).copied().or_else(|| {
+                        first_of.insert(object.object, object);
+                        None
+                    })
+                } else {
+                    list[..i].iter().find(|o| o.object == object.object)
+                };
+                if let Some(first) = first {
                     let side = if std::ptr::eq(list, &unit.inputs) {
                         "inputs"
                     } else {

@@ -17,6 +17,11 @@ impl Interner {
         Interner::default()
     }
 
+    pub fn reserve(&mut self, additional: usize) {
+        self.map.reserve(additional);
+        self.strings.reserve(additional);
+    }
+
     pub fn intern(&mut self, text: &str) -> Symbol {
         if let Some(&symbol) = self.map.get(text) {
             return symbol;

@@ -86,7 +86,7 @@ pub fn lower_unit(
         .last()
         .map_or(*motion_line, |o| *o.states.last().unwrap_or(&o.line));
     let span = file.lines[first].span.cover(file.lines[last].span);
-    let line = source.line_col(span.start as usize).0 as u32;
+    let line = source.line_index(span.start as usize) as u32 + 1;
     Some(FunctionalUnit {
         inputs,
         motion,

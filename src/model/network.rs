@@ -23,6 +23,15 @@ impl Network {
         Network::default()
     }
 
+    /// A network sized for a file of about `lines` lines (fewer rehashes while it fills).
+    pub fn with_capacity(lines: usize) -> Network {
+        let mut network = Network::default();
+        network.symbols.reserve(lines / 16);
+        network.objects.reserve(lines / 4);
+        network.units.reserve(lines / 12);
+        network
+    }
+
     pub fn object(&self, id: ObjectId) -> &Object {
         self.objects.get(id)
     }

@@ -138,6 +138,15 @@ impl ObjectTable {
         id
     }
 
+    pub fn reserve(&mut self, additional: usize) {
+        let objects = &self.objects;
+        self.table.reserve(additional, |id| {
+            let o = &objects[id.0 as usize];
+            hash_parts(o.label, &o.states)
+        });
+        self.objects.reserve(additional);
+    }
+
     /// The objects, in id order (the table is consumed).
     pub fn into_objects(self) -> Vec<Object> {
         self.objects
