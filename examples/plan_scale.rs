@@ -23,15 +23,7 @@ fn main() {
         t.elapsed(),
         network.units.len()
     );
-    // The kitchen: every input no earlier unit has made (the sessions' starting objects).
-    let mut made = std::collections::HashSet::new();
-    let mut kitchen = Vec::new();
-    for unit in &network.units {
-        kitchen.extend(unit.input_ids().filter(|o| !made.contains(o)));
-        made.extend(unit.output_ids());
-    }
-    kitchen.sort_unstable();
-    kitchen.dedup();
+    let kitchen = foon::synthetic::starting_objects(&network);
     let goal = network.units.last().expect("units").outputs[0].object;
     let t = Instant::now();
     let problem = Problem::new(&network, &kitchen);

@@ -1498,3 +1498,17 @@ mod tests {
         assert!(containers + tools.len() >= 50);
     }
 }
+
+/// A kitchen for a network read from [`generate`]'s text: every input that no earlier unit
+/// made (the sessions' starting objects), sorted. Benchmarks plan on it.
+pub fn starting_objects(network: &crate::model::Network) -> Vec<crate::model::ObjectId> {
+    let mut made = std::collections::HashSet::new();
+    let mut kitchen = Vec::new();
+    for unit in &network.units {
+        kitchen.extend(unit.input_ids().filter(|o| !made.contains(o)));
+        made.extend(unit.output_ids());
+    }
+    kitchen.sort_unstable();
+    kitchen.dedup();
+    kitchen
+}

@@ -105,7 +105,7 @@ pub fn read(
                 .map_err(|message| Diagnostic::new("F803", file, Span::new(0, 1), message))
         }
         Shape::FoonApi => {
-            let document: convert::FoonApiDocument = typed(source, file, "foon_api document")?;
+            let document: FoonApiDocument = typed(source, file, "foon_api document")?;
             Ok(JsonContent::Units(convert::units_from_foon_api(
                 &document, file, network,
             )))

@@ -103,3 +103,72 @@ pub struct SourceRecord {
     pub file: String,
     pub line: u32,
 }
+
+/// foon_api's JSON export (`_saveFOON_json` in its `FOON_graph_analyser.py`).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FoonApiDocument {
+    pub functional_units: Vec<FoonApiUnit>,
+    /// The `# Source:` lines of the text file it came from.
+    #[serde(default)]
+    pub source: Vec<String>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FoonApiUnit {
+    pub input_nodes: Vec<FoonApiObject>,
+    pub motion_node: FoonApiMotion,
+    pub output_nodes: Vec<FoonApiObject>,
+}
+
+/// Ids are integers in foon_api and strings in its older copies; both are accepted.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum FoonApiId {
+    Number(i64),
+    Text(String),
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FoonApiObject {
+    #[serde(default)]
+    pub object_id: Option<FoonApiId>,
+    pub object_label: String,
+    #[serde(default)]
+    pub object_states: Vec<FoonApiState>,
+    #[serde(default)]
+    pub ingredients: Vec<String>,
+    /// `"0"` or `"1"` (written with `str(int)`).
+    #[serde(default)]
+    pub object_in_motion: Option<FoonApiId>,
+    #[serde(default)]
+    pub has_portions: Option<String>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FoonApiState {
+    #[serde(default)]
+    pub state_id: Option<FoonApiId>,
+    pub state_label: String,
+    #[serde(default)]
+    pub relative_object: Option<String>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FoonApiMotion {
+    #[serde(default)]
+    pub motion_id: Option<FoonApiId>,
+    pub motion_label: String,
+    #[serde(default)]
+    pub robot_type: Option<String>,
+    #[serde(default)]
+    pub weight_success: Option<f64>,
+    #[serde(default)]
+    pub start_time: Option<String>,
+    #[serde(default)]
+    pub end_time: Option<String>,
+}
