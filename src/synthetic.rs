@@ -1307,6 +1307,20 @@ fn put_into(s: &mut Session, i: usize, to: usize) {
     s.containers[to].contents.push(i);
 }
 
+/// A kitchen for a network read from [`generate`]'s text: every input that no earlier unit
+/// made (the sessions' starting objects), sorted. Benchmarks plan on it.
+pub fn starting_objects(network: &crate::model::Network) -> Vec<crate::model::ObjectId> {
+    let mut made = std::collections::HashSet::new();
+    let mut kitchen = Vec::new();
+    for unit in &network.units {
+        kitchen.extend(unit.input_ids().filter(|o| !made.contains(o)));
+        made.extend(unit.output_ids());
+    }
+    kitchen.sort_unstable();
+    kitchen.dedup();
+    kitchen
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1497,18 +1511,4 @@ mod tests {
             BOARDS.len() + BOWLS.len() + STOVE_VESSELS.len() + OVEN_VESSELS.len() + SERVING.len();
         assert!(containers + tools.len() >= 50);
     }
-}
-
-/// A kitchen for a network read from [`generate`]'s text: every input that no earlier unit
-/// made (the sessions' starting objects), sorted. Benchmarks plan on it.
-pub fn starting_objects(network: &crate::model::Network) -> Vec<crate::model::ObjectId> {
-    let mut made = std::collections::HashSet::new();
-    let mut kitchen = Vec::new();
-    for unit in &network.units {
-        kitchen.extend(unit.input_ids().filter(|o| !made.contains(o)));
-        made.extend(unit.output_ids());
-    }
-    kitchen.sort_unstable();
-    kitchen.dedup();
-    kitchen
 }
