@@ -2,8 +2,8 @@
 //! that `foon fmt` writes ([`format_canonical`]).
 //!
 //! The canonical form: LF line ends, no byte order mark, no blank lines, one TAB between fields,
-//! no trailing space, ingredients sorted and without repeats, and times as `<m:ss,m:ss>` (or
-//! `h:mm:ss` from one hour on), `<a-b,c-d>` for several intervals, `<Assumed>`. Comments, ids,
+//! no trailing space, ingredients sorted and without repeats, and times as `<start,end>` with
+//! each time `m:ss`, or `h:mm:ss` when it was written so or is an hour or more (zero-padded), `<a-b,c-d>` for several intervals, `<Assumed>`. Comments, ids,
 //! moves flags, categories, goal markers, composite markers, performers and rates are kept.
 
 use super::ast::*;
@@ -89,16 +89,11 @@ fn format_line(out: &mut String, line: &Line, file: &SyntaxFile, source: &Source
                 Times::Intervals { intervals, .. } => {
                     out.push_str("\t<");
                     if let [(start, end)] = intervals.as_slice() {
-                        let _ = write!(out, "{},{}", clock(start.seconds), clock(end.seconds));
+                        let _ = write!(out, "{},{}", written(start), written(end));
                     } else {
                         for (i, (start, end)) in intervals.iter().enumerate() {
                             let comma = if i == 0 { "" } else { "," };
-                            let _ = write!(
-                                out,
-                                "{comma}{}-{}",
-                                clock(start.seconds),
-                                clock(end.seconds)
-                            );
+                            let _ = write!(out, "{comma}{}-{}", written(start), written(end));
                         }
                     }
                     out.push('>');
@@ -129,6 +124,22 @@ fn field(out: &mut String, value: Option<&str>) {
 }
 
 /// `m:ss` below an hour, `h:mm:ss` from one hour on.
+/// A time as `m:ss`, or as `h:mm:ss` when it was written so or is an hour or more, zero-padded:
+/// `0:34:50` next to `0:25` is ambiguous (F304), and the formatter must not settle which was
+/// meant.
+fn written(time: &Time) -> String {
+    if time.parts == 3 || time.seconds >= 3600 {
+        let (h, m, s) = (
+            time.seconds / 3600,
+            time.seconds / 60 % 60,
+            time.seconds % 60,
+        );
+        format!("{h}:{m:02}:{s:02}")
+    } else {
+        format!("{}:{:02}", time.seconds / 60, time.seconds % 60)
+    }
+}
+
 pub fn clock(seconds: u32) -> String {
     let (h, m, s) = (seconds / 3600, seconds / 60 % 60, seconds % 60);
     if h > 0 {
