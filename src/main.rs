@@ -719,7 +719,9 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
                         problem.network.describe(o)
                     );
                 }
-                return Ok(USAGE);
+                // The other goals are still planned; the run ends with the usage exit code.
+                exit = USAGE;
+                continue;
             }
             GoalMatch::NotInNetwork(closest) => {
                 eprintln!(
@@ -729,7 +731,7 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
                 if !closest.is_empty() {
                     eprintln!("the closest objects it makes: {}", closest.join("; "));
                 }
-                exit = FINDINGS;
+                exit = exit.max(FINDINGS);
                 continue;
             }
         };
@@ -800,7 +802,7 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
                         eprint!("{text}");
                         explained = Some(text);
                     }
-                    exit = FINDINGS;
+                    exit = exit.max(FINDINGS);
                 }
             }
             table.push((
