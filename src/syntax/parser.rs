@@ -79,6 +79,7 @@ impl<'a> Parser<'a> {
         let bom = text.starts_with('\u{feff}');
         let start = if bom { '\u{feff}'.len_utf8() } else { 0 };
         let mut lines = Vec::with_capacity(self.source.line_starts().len());
+        let mut grouper = UnitGrouper::default();
         let mut tokens: Tokens = Vec::with_capacity(16);
         let mut line_start = start;
         let mut lexer = LineToken::lexer(&text[start..]);
@@ -88,7 +89,9 @@ impl<'a> Parser<'a> {
             match token {
                 Ok(LineToken::Newline) => {
                     let content = Span::new(line_start, span.start as usize);
-                    lines.push(self.line(content, span, &tokens));
+                    let line = self.line(content, span, &tokens);
+                    grouper.push(lines.len(), &line.kind);
+                    lines.push(line);
                     tokens.clear();
                     line_start = span.end as usize;
                 }
@@ -99,9 +102,11 @@ impl<'a> Parser<'a> {
         }
         if line_start < text.len() || !tokens.is_empty() {
             let content = Span::new(line_start, text.len());
-            lines.push(self.line(content, Span::new(text.len(), text.len()), &tokens));
+            let line = self.line(content, Span::new(text.len(), text.len()), &tokens);
+            grouper.push(lines.len(), &line.kind);
+            lines.push(line);
         }
-        let units = group_units(&lines);
+        let units = grouper.finish(lines.len());
         SyntaxFile {
             bom,
             lines,
@@ -932,17 +937,23 @@ fn is_tag(text: &str) -> bool {
     matches!(chars.next(), Some('O' | 'S' | 'M')) && chars.all(|c| c.is_ascii_digit())
 }
 
-/// Groups lines into units between `//` separators.
-fn group_units(lines: &[Line]) -> Vec<UnitSyntax> {
-    let mut units = Vec::new();
-    let mut unit = UnitSyntax::default();
-    for (index, line) in lines.iter().enumerate() {
-        match &line.kind {
+/// Groups lines into units between `//` separators, one line at a time as the parser makes
+/// them (no second pass over the lines).
+#[derive(Default)]
+struct UnitGrouper {
+    units: Vec<UnitSyntax>,
+    unit: UnitSyntax,
+}
+
+impl UnitGrouper {
+    fn push(&mut self, index: usize, kind: &LineKind) {
+        let unit = &mut self.unit;
+        match kind {
             LineKind::Separator => {
                 unit.terminator = Some(index);
                 unit.end_line = index;
-                units.push(std::mem::take(&mut unit));
-                unit.first_line = index + 1;
+                self.units.push(std::mem::take(unit));
+                self.unit.first_line = index + 1;
             }
             LineKind::Object(_) => {
                 let object = ObjectSyntax {
@@ -971,9 +982,12 @@ fn group_units(lines: &[Line]) -> Vec<UnitSyntax> {
             LineKind::Blank | LineKind::Unknown => {}
         }
     }
-    if !unit.is_empty() {
-        unit.end_line = lines.len();
-        units.push(unit);
+
+    fn finish(mut self, lines: usize) -> Vec<UnitSyntax> {
+        if !self.unit.is_empty() {
+            self.unit.end_line = lines;
+            self.units.push(self.unit);
+        }
+        self.units
     }
-    units
 }
