@@ -458,49 +458,59 @@ impl Coarsener {
     }
 }
 
-/// The merged network as FOON text (label dialect), with `# from: FILE:LINE` comments before
-/// each unit when `provenance` is set.
-pub fn to_text(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    let units = merged
+/// Each unit with its copies' provenance as `(file name, line)`, or none when not wanted.
+fn with_sources<'a>(
+    merged: &'a Merged,
+    db: &'a SourceDb,
+    provenance: bool,
+) -> impl Iterator<Item = (&'a crate::model::FunctionalUnit, Vec<(&'a str, u32)>)> + 'a {
+    merged
         .network
         .units
         .iter()
         .zip(&merged.sources)
-        .map(|(unit, sources)| {
-            let comments = if provenance {
+        .map(move |(unit, sources)| {
+            let copies = if provenance {
                 sources
                     .iter()
-                    .map(|p| format!("from: {}:{}", db.get(p.file).name, p.line))
+                    .map(|p| (db.get(p.file).name.as_str(), p.line))
                     .collect()
             } else {
                 Vec::new()
             };
-            (unit, comments)
-        });
+            (unit, copies)
+        })
+}
+
+/// The merged network as FOON text (label dialect), with `# from: FILE:LINE` comments before
+/// each unit when `provenance` is set.
+pub fn to_text(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
+    let units = with_sources(merged, db, provenance).map(|(unit, copies)| {
+        (
+            unit,
+            copies
+                .into_iter()
+                .map(|(file, line)| format!("from: {file}:{line}"))
+                .collect(),
+        )
+    });
     crate::output::text::write_units(&[], units, &merged.network)
 }
 
 /// The merged network as foon's JSON document; `sources` per unit when `provenance` is set.
 pub fn to_json(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    let units = merged
-        .network
-        .units
-        .iter()
-        .zip(&merged.sources)
-        .map(|(unit, sources)| {
-            let records = if provenance {
-                sources
-                    .iter()
-                    .map(|p| json::SourceRecord {
-                        file: db.get(p.file).name.clone(),
-                        line: p.line,
-                    })
-                    .collect()
-            } else {
-                Vec::new()
-            };
-            (unit, records)
-        });
+    let units = with_sources(merged, db, provenance).map(|(unit, copies)| {
+        (
+            unit,
+            copies
+                .into_iter()
+                .map(|(file, line)| json::SourceRecord {
+                    file: file.to_string(),
+                    line,
+                })
+                .collect(),
+        )
+    });
     let document = json::document_from_units(units, &merged.network);
     serde_json::to_string_pretty(&document).expect("plain data serializes") + "\n"
 }

@@ -1,6 +1,8 @@
 //! `foon merge`: idempotence, order independence, levels, provenance, refusal, and the distinct
 //! unit count of the public corpus checked against an independent count.
 
+mod common;
+
 use assert_cmd::Command;
 use std::collections::{BTreeSet, HashSet};
 use std::path::{Path, PathBuf};
@@ -345,20 +347,9 @@ fn independent_keys(text: &str, skip_lines: &HashSet<usize>) -> Vec<String> {
     keys
 }
 
-fn corpus() -> Option<PathBuf> {
-    let dir = PathBuf::from(std::env::var_os("FOON_CORPUS")?);
-    let dir = if dir.is_absolute() {
-        dir
-    } else {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join(dir)
-    };
-    dir.is_dir().then_some(dir)
-}
-
 #[test]
 fn corpus_distinct_counts_match_an_independent_count() {
-    let Some(corpus) = corpus() else {
-        eprintln!("FOON_CORPUS not set or missing: corpus merge counts not checked");
+    let Some(corpus) = common::corpus("corpus merge counts") else {
         return;
     };
     for dialect in ["labels", "indexed"] {

@@ -1,9 +1,10 @@
 //! The success-rate file, `foon motions`, and motion checks against the public corpus.
 
+mod common;
+
 use assert_cmd::Command;
 use foon::motions::parse_rates;
 use foon::{FileId, Source};
-use std::path::{Path, PathBuf};
 
 fn foon() -> Command {
     let mut cmd = Command::cargo_bin("foon").expect("binary");
@@ -114,20 +115,9 @@ fn a_missing_rate_fails_and_is_named() {
     );
 }
 
-fn corpus() -> Option<PathBuf> {
-    let dir = PathBuf::from(std::env::var_os("FOON_CORPUS")?);
-    let dir = if dir.is_absolute() {
-        dir
-    } else {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join(dir)
-    };
-    dir.is_dir().then_some(dir)
-}
-
 #[test]
 fn course_rates_cover_the_course_network_exactly_and_foon_111_lacks_one() {
-    let Some(corpus) = corpus() else {
-        eprintln!("FOON_CORPUS not set or missing: corpus motion coverage not checked");
+    let Some(corpus) = common::corpus("corpus motion coverage") else {
         return;
     };
     let rates = corpus.join("course/motion.txt");
