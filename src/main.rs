@@ -367,12 +367,7 @@ fn fmt(paths: &[PathBuf], check: bool, write: bool, color: ColorChoice) -> CliRe
                 if text != source.text {
                     changed.push(path.clone());
                     if write {
-                        atomic::write_atomically(path, text.as_bytes()).map_err(|error| {
-                            InputError {
-                                path: path.clone(),
-                                error,
-                            }
-                        })?;
+                        write_file(path, &text)?;
                     }
                 }
             }
@@ -471,15 +466,7 @@ fn merge(
         ConvertTo::Txt => foon::merge::to_text(&merged, &db, provenance),
         ConvertTo::Json => foon::merge::to_json(&merged, &db, provenance),
     };
-    match output {
-        Some(out) => {
-            atomic::write_atomically(out, text.as_bytes()).map_err(|error| InputError {
-                path: out.to_path_buf(),
-                error,
-            })?
-        }
-        None => print!("{text}"),
-    }
+    emit(output, &text)?;
     // Merge's own findings in full; other lint warnings only as a count (that is `foon lint`'s job).
     let own = |d: &&Diagnostic| {
         matches!(d.code, "F601" | "F602" | "F951" | "F952" | "F961")
@@ -825,19 +812,9 @@ fn plan(request: &PlanRequest, color: ColorChoice) -> CliResult {
                         PlanFormat::Dot => "dot",
                     };
                     let path = dir.join(format!("{}.{}.{extension}", file_stem, algorithm.name()));
-                    atomic::write_atomically(&path, text.as_bytes()).map_err(|error| {
-                        InputError {
-                            path: path.clone(),
-                            error,
-                        }
-                    })?;
+                    write_file(&path, &text)?;
                 }
-                (Some(path), false) => {
-                    atomic::write_atomically(path, text.as_bytes()).map_err(|error| InputError {
-                        path: path.clone(),
-                        error,
-                    })?
-                }
+                (Some(path), false) => write_file(path, &text)?,
                 (None, _) => stdout.push_str(&text),
             }
         }
@@ -952,16 +929,27 @@ fn convert(path: &Path, to: ConvertTo, output: Option<&Path>, color: ColorChoice
             return Ok(FINDINGS);
         }
     };
-    match output {
-        Some(out) => {
-            atomic::write_atomically(out, converted.as_bytes()).map_err(|error| InputError {
-                path: out.to_path_buf(),
-                error,
-            })?
-        }
-        None => print!("{converted}"),
-    }
+    emit(output, &converted)?;
     Ok(0)
+}
+
+/// Writes `text` to `path` atomically (temporary file, then rename); an error names the path.
+fn write_file(path: &Path, text: &str) -> Result<(), InputError> {
+    atomic::write_atomically(path, text.as_bytes()).map_err(|error| InputError {
+        path: path.to_path_buf(),
+        error,
+    })
+}
+
+/// Writes `text` to `output`, or to stdout when there is none.
+fn emit(output: Option<&Path>, text: &str) -> Result<(), InputError> {
+    match output {
+        Some(path) => write_file(path, text),
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
 }
 
 fn join(paths: &[PathBuf]) -> String {

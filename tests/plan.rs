@@ -13,6 +13,8 @@
 //!
 //! The course tests need the public corpus (`FOON_CORPUS`); without it they say so and return.
 
+mod common;
+
 use assert_cmd::Command;
 use serde_json::Value;
 use std::collections::{BTreeSet, HashMap, HashSet};
@@ -850,21 +852,12 @@ fn fixtures() -> PathBuf {
     repo().join("tests/fixtures/plan")
 }
 
-/// The public corpus, found only through `FOON_CORPUS` (relative to the repository root).
+/// The public corpus (through `FOON_CORPUS`), when it holds the course data these tests use.
 fn corpus(test: &str) -> Option<PathBuf> {
-    let Some(value) = std::env::var_os("FOON_CORPUS") else {
-        eprintln!("{test}: FOON_CORPUS is not set; skipping the corpus checks");
-        return None;
-    };
-    let path = PathBuf::from(value);
-    let path = if path.is_absolute() {
-        path
-    } else {
-        repo().join(path)
-    };
+    let path = common::corpus(test)?;
     if !path.join("course").is_dir() {
         eprintln!(
-            "{test}: FOON_CORPUS={} has no course/ folder; skipping the corpus checks",
+            "{test}: {} has no course/ folder; skipping the corpus checks",
             path.display()
         );
         return None;
