@@ -3,7 +3,9 @@
 use clap::{Parser, Subcommand, ValueEnum};
 
 /// glibc malloc fragments badly under the many small, short-lived allocations of parsing
-/// (a 1M-unit merge spent a fifth of its time in malloc_consolidate); mimalloc does not.
+/// (a 1M-unit merge spent a fifth of its time in malloc_consolidate); mimalloc does not. It is
+/// built without its transparent-huge-page advice (`no_thp`): the kernel zeroes each 2 MiB
+/// page on first touch, and a 1M-unit merge spent a fifth of its time doing so.
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use codespan_reporting::term::termcolor::{ColorChoice, StandardStream};
@@ -421,11 +423,7 @@ fn merge(
         return Err(format!("no .txt or .json files in {}", join(paths)).into());
     }
     let bar = progress_bar(files.len() as u64, "reading");
-    let mut db = SourceDb::new();
-    for path in &files {
-        db.add(workspace::read_source(path)?);
-        bar.inc(1);
-    }
+    let mut db = workspace::read_files(&files, &|| bar.inc(1))?;
     let mut options = MergeOptions {
         level: Level::from_number(level).expect("clap checks the range"),
         skip_invalid,

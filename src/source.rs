@@ -77,22 +77,33 @@ impl Source {
     pub fn from_bytes(name: impl Into<String>, bytes: &[u8]) -> Source {
         match std::str::from_utf8(bytes) {
             Ok(text) => Source::new(name, text),
-            Err(_) => {
-                let mut text = String::with_capacity(bytes.len() + 16);
-                let mut invalid = Vec::new();
-                for chunk in bytes.utf8_chunks() {
-                    text.push_str(chunk.valid());
-                    if !chunk.invalid().is_empty() {
-                        let start = text.len();
-                        text.push(char::REPLACEMENT_CHARACTER);
-                        invalid.push(Span::new(start, text.len()));
-                    }
-                }
-                let mut source = Source::new(name, text);
-                source.invalid_utf8 = invalid;
-                source
+            Err(_) => Source::from_invalid(name.into(), bytes),
+        }
+    }
+
+    /// [`Source::from_bytes`] that takes the buffer, so valid UTF-8 (nearly every file) is
+    /// never copied.
+    pub fn from_vec(name: impl Into<String>, bytes: Vec<u8>) -> Source {
+        match String::from_utf8(bytes) {
+            Ok(text) => Source::new(name, text),
+            Err(error) => Source::from_invalid(name.into(), error.as_bytes()),
+        }
+    }
+
+    fn from_invalid(name: String, bytes: &[u8]) -> Source {
+        let mut text = String::with_capacity(bytes.len() + 16);
+        let mut invalid = Vec::new();
+        for chunk in bytes.utf8_chunks() {
+            text.push_str(chunk.valid());
+            if !chunk.invalid().is_empty() {
+                let start = text.len();
+                text.push(char::REPLACEMENT_CHARACTER);
+                invalid.push(Span::new(start, text.len()));
             }
         }
+        let mut source = Source::new(name, text);
+        source.invalid_utf8 = invalid;
+        source
     }
 
     pub fn line_starts(&self) -> &[usize] {

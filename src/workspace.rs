@@ -72,14 +72,29 @@ pub fn read_source(path: &Path) -> Result<Source, InputError> {
         path: path.to_path_buf(),
         error,
     })?;
-    Ok(Source::from_bytes(path.display().to_string(), &bytes))
+    Ok(Source::from_vec(path.display().to_string(), bytes))
 }
 
 /// Collects and reads every input file.
 pub fn read_sources(paths: &[PathBuf]) -> Result<SourceDb, InputError> {
+    read_files(&collect_files(paths)?, &|| {})
+}
+
+/// Reads `files` in parallel into a database in the order given, calling `progress` after each
+/// file. The first file that cannot be read (in that order) is the error.
+pub fn read_files(files: &[PathBuf], progress: &(dyn Fn() + Sync)) -> Result<SourceDb, InputError> {
+    use rayon::prelude::*;
+    let read: Vec<Result<Source, InputError>> = files
+        .par_iter()
+        .map(|file| {
+            let source = read_source(file);
+            progress();
+            source
+        })
+        .collect();
     let mut db = SourceDb::new();
-    for file in collect_files(paths)? {
-        db.add(read_source(&file)?);
+    for source in read {
+        db.add(source?);
     }
     Ok(db)
 }

@@ -74,6 +74,15 @@ impl Network {
     /// Returns where they landed in `self.units`. Linear in the size of `other`: each distinct
     /// symbol and object of `other` is looked up once.
     pub fn absorb(&mut self, other: Network) -> std::ops::Range<usize> {
+        let start = self.units.len();
+        let units = self.absorb_objects(other);
+        self.units.extend(units);
+        start..self.units.len()
+    }
+
+    /// Re-interns the symbols and objects of `other` in this network and returns its units with
+    /// their ids translated, for the caller to keep or drop (merge drops copies as it goes).
+    pub fn absorb_objects(&mut self, other: Network) -> Vec<FunctionalUnit> {
         use super::object::{ObjectId, Relation};
         let symbols: Vec<super::Symbol> = (0..other.symbols.len())
             .map(|i| {
@@ -82,8 +91,6 @@ impl Network {
             })
             .collect();
         let map = |s: super::Symbol| symbols[s.0 as usize];
-        // The other network is consumed: its states are remapped in place, so an object costs
-        // one hash lookup and no allocation unless it is new here.
         let objects: Vec<ObjectId> = other
             .objects
             .into_objects()
@@ -106,14 +113,13 @@ impl Network {
                 self.objects.intern_parts(map(object.label), &mut states)
             })
             .collect();
-        let start = self.units.len();
-        for mut unit in other.units {
+        let mut units = other.units;
+        for unit in &mut units {
             for o in unit.inputs.iter_mut().chain(unit.outputs.iter_mut()) {
                 o.object = objects[o.object.0 as usize];
             }
             unit.motion.label = map(unit.motion.label);
-            self.units.push(unit);
         }
-        start..self.units.len()
+        units
     }
 }

@@ -1,15 +1,17 @@
 //! `foon merge`: one network from many subgraphs, deduplicated exactly, with provenance.
 //!
-//! Each unit gets a canonical key (motion label, sorted input and output object ids); objects are
-//! hash-consed, so equal objects have equal ids and keys compare in time linear in their size.
-//! One hash map from key to kept unit makes the whole merge linear in the input.
+//! Files are read in parallel, each into a network of its own, and absorbed in path order into
+//! one network; each unit is deduplicated as it arrives (see [`dedup`]), so the merge is linear
+//! in the input and the result does not depend on threads.
 
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::json::{self, JsonContent};
 use crate::lint::{self, LintOptions, vocabulary::Vocabulary};
-use crate::model::{FunctionalUnit, Network, Object, ObjectId, Relation, State, UnitKey};
+use crate::model::Network;
 use crate::source::{FileId, SourceDb};
-use rustc_hash::FxHashMap;
+use dedup::{Deduplicator, report_conflicts};
+
+mod dedup;
 
 /// How much of an object counts for deduplication.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -106,7 +108,7 @@ pub fn merge_with_progress(
             .map(|&(file, source)| (file, read_file(file, source, &lint_options)))
             .collect()
     };
-    let mut state = Absorbed::default();
+    let mut state = Absorbed::new(options.level);
     let mut pending: Vec<(FileId, FileRead)> = Vec::new();
     let mut absorbed = 0;
     for part in sources.chunks(chunk).map(Some).chain(std::iter::once(None)) {
@@ -126,13 +128,15 @@ pub fn merge_with_progress(
     }
     let Absorbed {
         reader,
+        sources,
         mut diagnostics,
         id_uses,
         vocabulary,
-        read,
+        units_read,
         dropped,
         refused,
         skipped,
+        ..
     } = state;
     lint::ids::check_run(&id_uses, &mut diagnostics);
     vocabulary.check(&mut diagnostics);
@@ -142,31 +146,56 @@ pub fn merge_with_progress(
         return Err(MergeRefused { diagnostics });
     }
     diagnostics.retain(|d| d.severity != Severity::Error || options.skip_invalid);
-    let mut merged = deduplicate(reader, &read, options.level, &mut diagnostics);
-    merged.stats.files = db.len() - skipped.len();
-    merged.skipped = skipped;
-    merged.stats.dropped = dropped.len();
-    merged.dropped = dropped;
     diagnostics.sort_by_key(|d| (d.file, d.span.start, d.code));
-    merged.diagnostics = diagnostics;
-    Ok(merged)
+    let distinct = reader.units.len();
+    Ok(Merged {
+        network: reader,
+        sources,
+        stats: MergeStats {
+            files: db.len() - skipped.len(),
+            units_read,
+            distinct,
+            duplicates: units_read - distinct,
+            dropped: dropped.len(),
+        },
+        dropped,
+        skipped,
+        diagnostics,
+    })
 }
 
 /// What merge has gathered from the files absorbed so far.
-#[derive(Default)]
 struct Absorbed {
+    /// The distinct units so far, in first-seen order.
     reader: Network,
+    /// For each unit of `reader`, where its copies were read.
+    sources: Vec<Vec<Provenance>>,
+    dedup: Deduplicator,
     diagnostics: Vec<Diagnostic>,
     id_uses: Vec<lint::ids::IdUse>,
     vocabulary: Vocabulary,
-    /// Units to deduplicate: index in `reader.units` and where the copy was read.
-    read: Vec<(usize, Provenance)>,
+    units_read: usize,
     dropped: Vec<Provenance>,
     refused: bool,
     skipped: Vec<FileId>,
 }
 
 impl Absorbed {
+    fn new(level: Level) -> Absorbed {
+        Absorbed {
+            reader: Network::default(),
+            sources: Vec::new(),
+            dedup: Deduplicator::new(level),
+            diagnostics: Vec::new(),
+            id_uses: Vec::new(),
+            vocabulary: Vocabulary::default(),
+            units_read: 0,
+            dropped: Vec::new(),
+            refused: false,
+            skipped: Vec::new(),
+        }
+    }
+
     fn absorb(&mut self, file: FileId, file_read: FileRead, skip_invalid: bool) {
         match file_read {
             FileRead::Skipped => self.skipped.push(file),
@@ -182,27 +211,50 @@ impl Absorbed {
                 words,
                 error_outside,
             } => {
-                let landed = self.reader.absorb(network);
                 self.refused |= error_outside && !skip_invalid;
+                let mut wanted = vec![false; network.units.len()];
                 for unit in units {
                     let here = Provenance {
                         file,
                         line: unit.line,
                     };
                     match (unit.model, unit.has_error) {
-                        (Some(i), false) => {
-                            let index = landed.start + i;
-                            let line = self.reader.units[index].origin.line;
-                            self.read.push((index, Provenance { line, ..here }));
-                        }
+                        (Some(i), false) => wanted[i] = true,
                         (_, true) if skip_invalid => self.dropped.push(here),
                         (_, true) => self.refused = true,
                         (None, false) => {} // an empty unit: nothing to merge
                     }
                 }
+                // A refused merge writes nothing: only its diagnostics are still gathered.
+                if !self.refused {
+                    self.deduplicate(file, network, &wanted);
+                }
                 self.diagnostics.extend(linted_diagnostics);
                 self.id_uses.extend(ids);
                 self.vocabulary.absorb(words);
+            }
+        }
+    }
+
+    /// Keeps the first copy of each unit, in order; later copies add to its provenance.
+    fn deduplicate(&mut self, file: FileId, network: Network, wanted: &[bool]) {
+        let arrived = self.reader.absorb_objects(network);
+        for (unit, _) in arrived.into_iter().zip(wanted).filter(|(_, w)| **w) {
+            self.units_read += 1;
+            let provenance = Provenance {
+                file,
+                line: unit.origin.line,
+            };
+            match self.dedup.find_or_insert(&unit, &self.reader) {
+                Some(slot) => {
+                    let kept = &self.reader.units[slot];
+                    report_conflicts(kept, &unit, &self.reader, &mut self.diagnostics);
+                    self.sources[slot].push(provenance);
+                }
+                None => {
+                    self.reader.units.push(unit);
+                    self.sources.push(vec![provenance]);
+                }
             }
         }
     }
@@ -294,167 +346,6 @@ fn read_file(file: FileId, source: &crate::source::Source, options: &LintOptions
         ids: linted.id_uses,
         words,
         error_outside,
-    }
-}
-
-/// Keeps the first unit of each key, in order; later copies add to its provenance.
-fn deduplicate(
-    reader: Network,
-    read: &[(usize, Provenance)],
-    level: Level,
-    diagnostics: &mut Vec<Diagnostic>,
-) -> Merged {
-    use rayon::prelude::*;
-    // Keys are computed in parallel (at level 3; the coarser levels memoise objects as they go).
-    let keys: Vec<UnitKey> = match level {
-        Level::Full => read
-            .par_iter()
-            .map(|&(index, _)| reader.units[index].key())
-            .collect(),
-        _ => {
-            let mut coarse = Coarsener::new(level, &reader);
-            read.iter()
-                .map(|&(index, _)| reader.units[index].key_with(|id| coarse.map(id, &reader)))
-                .collect()
-        }
-    };
-    let mut kept: FxHashMap<UnitKey, usize> = FxHashMap::default();
-    kept.reserve(read.len());
-    let mut keep: Vec<usize> = Vec::new();
-    let mut sources: Vec<Vec<Provenance>> = Vec::new();
-    for (&(index, provenance), key) in read.iter().zip(keys) {
-        let unit = &reader.units[index];
-        match kept.get(&key) {
-            Some(&slot) => {
-                report_conflicts(&reader.units[keep[slot]], unit, &reader, diagnostics);
-                sources[slot].push(provenance);
-            }
-            None => {
-                kept.insert(key, keep.len());
-                keep.push(index);
-                sources.push(vec![provenance]);
-            }
-        }
-    }
-    let units_read = read.len();
-    let distinct = keep.len();
-    let mut network = reader;
-    // `keep` is increasing (units are read in order), so filtering keeps first-seen order.
-    let mut wanted = vec![false; network.units.len()];
-    for &i in &keep {
-        wanted[i] = true;
-    }
-    let all = std::mem::take(&mut network.units);
-    network.units = all
-        .into_iter()
-        .enumerate()
-        .filter(|(i, _)| wanted[*i])
-        .map(|(_, u)| u)
-        .collect();
-    let stats = MergeStats {
-        files: 0,
-        units_read,
-        distinct,
-        duplicates: units_read - distinct,
-        dropped: 0,
-    };
-    Merged {
-        network,
-        sources,
-        stats,
-        dropped: Vec::new(),
-        skipped: Vec::new(),
-        diagnostics: Vec::new(),
-    }
-}
-
-fn report_conflicts(
-    first: &FunctionalUnit,
-    copy: &FunctionalUnit,
-    network: &Network,
-    out: &mut Vec<Diagnostic>,
-) {
-    let flags = |u: &FunctionalUnit| {
-        let mut f: Vec<(ObjectId, Option<bool>, bool)> = u
-            .inputs
-            .iter()
-            .map(|o| (o.object, o.moves, true))
-            .chain(u.outputs.iter().map(|o| (o.object, o.moves, false)))
-            .collect();
-        f.sort_unstable();
-        f
-    };
-    let motion = network.symbols.resolve(copy.motion.label);
-    if flags(first) != flags(copy) {
-        out.push(
-            Diagnostic::new(
-                "F951",
-                copy.origin.file,
-                copy.motion.span,
-                format!("a copy of this `{motion}` unit has other moves flags"),
-            )
-            .with_label("this copy is merged into the first")
-            .with_secondary(first.origin.file, first.motion.span, "the copy kept")
-            .with_note("the kept copy's flags are written"),
-        );
-    }
-    if first.motion.composite != copy.motion.composite {
-        out.push(
-            Diagnostic::new(
-                "F952",
-                copy.origin.file,
-                copy.motion.span,
-                format!("composite marker differs between copies of this `{motion}` unit"),
-            )
-            .with_label(if copy.motion.composite {
-                "composite here"
-            } else {
-                "not composite here"
-            })
-            .with_secondary(first.origin.file, first.motion.span, "the copy kept"),
-        );
-    }
-}
-
-/// Maps objects to the coarser objects a lower level compares, memoized per object.
-struct Coarsener {
-    level: Level,
-    memo: Vec<Option<ObjectId>>,
-    table: crate::model::ObjectTable,
-}
-
-impl Coarsener {
-    fn new(level: Level, network: &Network) -> Coarsener {
-        Coarsener {
-            level,
-            memo: vec![None; network.objects.len()],
-            table: Default::default(),
-        }
-    }
-
-    fn map(&mut self, id: ObjectId, network: &Network) -> ObjectId {
-        if let Some(Some(mapped)) = self.memo.get(id.0 as usize) {
-            return *mapped;
-        }
-        let object = network.object(id);
-        let states = match self.level {
-            Level::Labels => Vec::new(),
-            Level::States => object
-                .states
-                .iter()
-                .map(|s| match s.relation {
-                    Relation::Ingredients(_) => State::plain(s.name),
-                    _ => s.clone(),
-                })
-                .collect(),
-            Level::Full => object.states.to_vec(),
-        };
-        let mapped = self.table.intern(Object::new(object.label, states));
-        if self.memo.len() <= id.0 as usize {
-            self.memo.resize(id.0 as usize + 1, None);
-        }
-        self.memo[id.0 as usize] = Some(mapped);
-        mapped
     }
 }
 
