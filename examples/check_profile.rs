@@ -14,8 +14,9 @@ fn main() {
         skip_warning_only_rules: true,
         ..Default::default()
     };
-    let t = std::time::Instant::now();
+    let mut best = std::time::Duration::MAX;
     for _ in 0..runs {
+        let t = std::time::Instant::now();
         let mut network = foon::model::Network::with_capacity(source.line_starts().len());
         let mut words = foon::lint::vocabulary::Vocabulary::default();
         let linted = foon::lint::check_text(
@@ -26,10 +27,11 @@ fn main() {
             Some(&mut words),
         );
         std::hint::black_box((linted.units.len(), network.units.len()));
+        best = best.min(t.elapsed());
     }
-    let per = t.elapsed() / runs as u32;
+    let per = best;
     println!(
-        "{per:?} per run, {:.0} MB/s",
+        "best of {runs}: {per:?}, {:.0} MB/s",
         source.text.len() as f64 / 1e6 / per.as_secs_f64()
     );
 }

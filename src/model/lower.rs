@@ -1,7 +1,7 @@
 //! Lowering: from the syntax tree of one file to model units in a [`Network`].
 
 use super::network::Network;
-use super::object::State;
+use super::object::{ObjectId, State};
 use super::unit::*;
 use crate::source::{FileId, Source, Span};
 use crate::syntax::ast::*;
@@ -14,140 +14,148 @@ pub fn lower_file(
     file_id: FileId,
     network: &mut Network,
 ) -> Vec<Option<usize>> {
+    let mut lowerer = Lowerer {
+        file,
+        source,
+        network,
+        states: Vec::new(),
+    };
     file.units
         .iter()
         .map(|unit| {
-            let unit = lower_unit(file, unit, source, file_id, network)?;
-            network.units.push(unit);
-            Some(network.units.len() - 1)
+            let unit = lowerer.unit(unit, file_id)?;
+            lowerer.network.units.push(unit);
+            Some(lowerer.network.units.len() - 1)
         })
         .collect()
 }
 
-/// One syntax unit as a model unit, if it has exactly one labelled motion, inputs and outputs.
-pub fn lower_unit(
-    file: &SyntaxFile,
-    unit: &UnitSyntax,
-    source: &Source,
-    file_id: FileId,
-    network: &mut Network,
-) -> Option<FunctionalUnit> {
-    let [motion_line] = unit.motions.as_slice() else {
-        return None;
-    };
-    let LineKind::Motion(motion) = &file.lines[*motion_line].kind else {
-        return None;
-    };
-    let label = motion.label?;
-    let inputs: Vec<UnitObject> = unit
-        .inputs
-        .iter()
-        .filter_map(|o| lower_object(file, o, source, network))
-        .collect();
-    let outputs: Vec<UnitObject> = unit
-        .outputs
-        .iter()
-        .filter_map(|o| lower_object(file, o, source, network))
-        .collect();
-    if inputs.is_empty() || outputs.is_empty() {
-        return None;
-    }
-    let times = match &motion.times {
-        Times::None | Times::Malformed { .. } => MotionTimes::None,
-        Times::Assumed { .. } => MotionTimes::Assumed,
-        Times::Intervals { intervals, .. } => MotionTimes::Intervals(
-            intervals
-                .iter()
-                .map(|(s, e)| (s.seconds, e.seconds))
-                .collect(),
-        ),
-    };
-    let performer = motion.performer.map(|s| {
-        if source.slice(s).eq_ignore_ascii_case("robot") {
-            Performer::Robot
-        } else {
-            Performer::Human
-        }
-    });
-    let rate = motion
-        .rate
-        .and_then(|s| source.slice(s).parse::<f64>().ok());
-    let motion = Motion {
-        label: network.symbols.intern(source.slice(label)),
-        composite: motion.composite.is_some(),
-        times,
-        performer,
-        rate,
-        span: file.lines[*motion_line].span,
-    };
-    let first = unit.inputs.first().map_or(*motion_line, |o| o.line);
-    let last = unit
-        .outputs
-        .last()
-        .map_or(*motion_line, |o| *o.states.last().unwrap_or(&o.line));
-    let span = file.lines[first].span.cover(file.lines[last].span);
-    let line = source.line_index(span.start as usize) as u32 + 1;
-    Some(FunctionalUnit {
-        inputs,
-        motion,
-        outputs,
-        origin: Origin {
-            file: file_id,
-            span,
-            line,
-        },
-    })
+/// Lowers the units of one file.
+struct Lowerer<'a> {
+    file: &'a SyntaxFile,
+    source: &'a Source,
+    network: &'a mut Network,
+    /// The states of the object being lowered (reused).
+    states: Vec<State>,
 }
 
-fn lower_object(
-    file: &SyntaxFile,
-    object: &ObjectSyntax,
-    source: &Source,
-    network: &mut Network,
-) -> Option<UnitObject> {
-    let LineKind::Object(line) = &file.lines[object.line].kind else {
-        return None;
-    };
-    let label = network.symbols.intern(source.slice(line.label?));
-    let mut states = Vec::with_capacity(object.states.len());
-    for &index in &object.states {
-        let LineKind::State(state) = &file.lines[index].kind else {
-            continue;
+impl<'a> Lowerer<'a> {
+    /// One syntax unit as a model unit, if it has exactly one labelled motion, inputs and
+    /// outputs.
+    fn unit(&mut self, unit: &UnitSyntax, file_id: FileId) -> Option<FunctionalUnit> {
+        let (file, source) = (self.file, self.source);
+        let [motion_line] = unit.motions.as_slice() else {
+            return None;
         };
-        let Some(name) = state.name else { continue };
-        let name = network.symbols.intern(source.slice(name));
-        states.push(match &state.value {
-            None | Some(StateValue::Malformed { .. }) => State::plain(name),
-            Some(StateValue::Object { inner, .. }) => State {
-                name,
-                relation: super::object::Relation::Object(
-                    network.symbols.intern(source.slice(*inner)),
-                ),
-            },
-            Some(StateValue::Ingredients { items, .. }) => {
-                let items = items
+        let LineKind::Motion(motion) = &file.lines[*motion_line].kind else {
+            return None;
+        };
+        let label = motion.label?;
+        let inputs: Vec<UnitObject> = unit.inputs.iter().filter_map(|o| self.object(o)).collect();
+        let outputs: Vec<UnitObject> = unit.outputs.iter().filter_map(|o| self.object(o)).collect();
+        if inputs.is_empty() || outputs.is_empty() {
+            return None;
+        }
+        let times = match &motion.times {
+            Times::None | Times::Malformed { .. } => MotionTimes::None,
+            Times::Assumed { .. } => MotionTimes::Assumed,
+            Times::Intervals { intervals, .. } => MotionTimes::Intervals(
+                intervals
                     .iter()
-                    .map(|s| network.symbols.intern(source.slice(*s)))
-                    .collect();
-                State::ingredients(name, items)
+                    .map(|(s, e)| (s.seconds, e.seconds))
+                    .collect(),
+            ),
+        };
+        let performer = motion.performer.map(|s| {
+            if source.slice(s).eq_ignore_ascii_case("robot") {
+                Performer::Robot
+            } else {
+                Performer::Human
             }
         });
+        let rate = motion
+            .rate
+            .and_then(|s| source.slice(s).parse::<f64>().ok());
+        let motion = Motion {
+            label: self.network.symbols.intern(source.slice(label)),
+            composite: motion.composite.is_some(),
+            times,
+            performer,
+            rate,
+            span: file.lines[*motion_line].span,
+        };
+        let first = unit.inputs.first().map_or(*motion_line, |o| o.line);
+        let last = unit
+            .outputs
+            .last()
+            .map_or(*motion_line, |o| *o.states.last().unwrap_or(&o.line));
+        let span = file.lines[first].span.cover(file.lines[last].span);
+        let line = first as u32 + 1;
+        Some(FunctionalUnit {
+            inputs,
+            motion,
+            outputs,
+            origin: Origin {
+                file: file_id,
+                span,
+                line,
+            },
+        })
     }
-    let id = network.objects.intern_parts(label, &mut states);
-    let flag = line.flag.map(|s| source.slice(s));
-    let moves = match flag {
-        Some("1") => Some(true),
-        Some("0") => Some(false),
-        _ => None,
-    };
-    let category = line.category.and_then(|s| source.slice(s).parse().ok());
-    let end = object.states.last().map_or(object.line, |&s| s);
-    let span: Span = file.lines[object.line].span.cover(file.lines[end].span);
-    Some(UnitObject {
-        object: id,
-        moves,
-        category,
-        goal: line.goal.is_some(),
-        span,
-    })
+
+    fn object(&mut self, object: &ObjectSyntax) -> Option<UnitObject> {
+        let (file, source) = (self.file, self.source);
+        let LineKind::Object(line) = &file.lines[object.line].kind else {
+            return None;
+        };
+        let label = line.label?;
+        let end = object.states.last().map_or(object.line, |&s| s);
+        let id = self.intern_object(label, object);
+        let flag = line.flag.map(|s| source.slice(s));
+        let moves = match flag {
+            Some("1") => Some(true),
+            Some("0") => Some(false),
+            _ => None,
+        };
+        let category = line.category.and_then(|s| source.slice(s).parse().ok());
+        let span: Span = file.lines[object.line].span.cover(file.lines[end].span);
+        Some(UnitObject {
+            object: id,
+            moves,
+            category,
+            goal: line.goal.is_some(),
+            span,
+        })
+    }
+
+    fn intern_object(&mut self, label: Span, object: &ObjectSyntax) -> ObjectId {
+        let (file, source, network) = (self.file, self.source, &mut *self.network);
+        let label = network.symbols.intern(source.slice(label));
+        let states = &mut self.states;
+        states.clear();
+        for &index in &object.states {
+            let LineKind::State(state) = &file.lines[index].kind else {
+                continue;
+            };
+            let Some(name) = state.name else { continue };
+            let name = network.symbols.intern(source.slice(name));
+            states.push(match &state.value {
+                None | Some(StateValue::Malformed { .. }) => State::plain(name),
+                Some(StateValue::Object { inner, .. }) => State {
+                    name,
+                    relation: super::object::Relation::Object(
+                        network.symbols.intern(source.slice(*inner)),
+                    ),
+                },
+                Some(StateValue::Ingredients { items, .. }) => {
+                    let items = items
+                        .iter()
+                        .map(|s| network.symbols.intern(source.slice(*s)))
+                        .collect();
+                    State::ingredients(name, items)
+                }
+            });
+        }
+        network.objects.intern_parts(label, states)
+    }
 }

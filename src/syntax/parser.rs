@@ -76,35 +76,43 @@ impl<'a> Parser<'a> {
 
     fn file(&mut self) -> SyntaxFile {
         let text = self.source.text.as_str();
+        let bytes = text.as_bytes();
         let bom = text.starts_with('\u{feff}');
         let start = if bom { '\u{feff}'.len_utf8() } else { 0 };
         let mut lines = Vec::with_capacity(self.source.line_starts().len());
         let mut grouper = UnitGrouper::default();
         let mut tokens: Tokens = Vec::with_capacity(16);
         let mut line_start = start;
-        let mut lexer = LineToken::lexer(&text[start..]);
-        while let Some(token) = lexer.next() {
-            let range = lexer.span();
-            let span = Span::new(start + range.start, start + range.end);
-            match token {
-                Ok(LineToken::Newline) => {
-                    let content = Span::new(line_start, span.start as usize);
-                    let line = self.line(content, span, &tokens);
-                    grouper.push(lines.len(), &line.kind);
-                    lines.push(line);
-                    tokens.clear();
-                    line_start = span.end as usize;
+        while line_start < text.len() {
+            // A line ends at `\n` or `\r\n` (a lone `\r` is a token of the line, reported).
+            let (content_end, next) = match memchr::memchr(b'\n', &bytes[line_start..]) {
+                Some(i) => {
+                    let newline = line_start + i;
+                    let crlf = newline > line_start && bytes[newline - 1] == b'\r';
+                    (newline - usize::from(crlf), newline + 1)
                 }
-                Ok(kind) => tokens.push((kind, span)),
-                // Unreachable with the token set above, but never trust that with input bytes.
-                Err(()) => tokens.push((LineToken::Text, span)),
-            }
-        }
-        if line_start < text.len() || !tokens.is_empty() {
-            let content = Span::new(line_start, text.len());
-            let line = self.line(content, Span::new(text.len(), text.len()), &tokens);
+                None => (text.len(), text.len()),
+            };
+            let content = Span::new(line_start, content_end);
+            let newline = Span::new(content_end, next);
+            let line = match self.plain_fields(content) {
+                Some(fields) => self.fields_line(content, newline, Separator::Tabs, &fields),
+                None => {
+                    tokens.clear();
+                    let mut lexer = LineToken::lexer(&text[line_start..content_end]);
+                    while let Some(token) = lexer.next() {
+                        let range = lexer.span();
+                        let span = Span::new(line_start + range.start, line_start + range.end);
+                        // `Err` is unreachable with the token set, but never trust that with
+                        // input bytes.
+                        tokens.push((token.unwrap_or(LineToken::Text), span));
+                    }
+                    self.line(content, newline, &tokens)
+                }
+            };
             grouper.push(lines.len(), &line.kind);
             lines.push(line);
+            line_start = next;
         }
         let units = grouper.finish(lines.len());
         SyntaxFile {
@@ -113,6 +121,47 @@ impl<'a> Parser<'a> {
             units,
             fields: std::mem::take(&mut self.fields),
         }
+    }
+
+    /// The fields of a line in the plain form nearly every line has: fields separated by single
+    /// TABs, none with spaces at either end, no `\r` or control character, not a comment. For
+    /// it, splitting at the TABs gives what the token-level [`split_fields`] gives, at a
+    /// fraction of the cost. `None` for any other line.
+    fn plain_fields(&self, content: Span) -> Option<Fields> {
+        if self.has_controls {
+            return None;
+        }
+        let bytes = &self.source.text.as_bytes()[content.range()];
+        if matches!(bytes.first(), None | Some(b'\t' | b' ' | b'#')) || bytes.last() == Some(&b' ')
+        {
+            return None;
+        }
+        let mut fields = Fields::new();
+        let mut field_start = 0;
+        let mut previous = 0u8;
+        let mut spaces = false;
+        for (i, &byte) in bytes.iter().enumerate() {
+            match byte {
+                b'\t' if previous == b' ' => return None,
+                b'\t' => {
+                    let raw = content.sub(field_start, i);
+                    fields.push(Field { span: raw, raw });
+                    field_start = i + 1;
+                }
+                b' ' if previous == b'\t' => return None,
+                b' ' => spaces = true,
+                b'\r' => return None,
+                _ => {}
+            }
+            previous = byte;
+        }
+        // Without a TAB, spaces may separate fields: that is the token-level path's to decide.
+        if fields.is_empty() && spaces {
+            return None;
+        }
+        let raw = content.sub(field_start, bytes.len());
+        fields.push(Field { span: raw, raw });
+        Some(fields)
     }
 
     fn line(&mut self, span: Span, newline: Span, tokens: &Tokens) -> Line {
@@ -150,8 +199,19 @@ impl<'a> Parser<'a> {
                 .add_note("FOON separates fields with one TAB; runs of spaces are read as separators here")
                 .set_help("replace each run of spaces between fields with a single TAB");
         }
-        let kind = self.kind(&fields);
-        let fields = self.push_fields(&fields);
+        self.fields_line(span, newline, separator, &fields)
+    }
+
+    /// A line of fields (not blank, not a comment).
+    fn fields_line(
+        &mut self,
+        span: Span,
+        newline: Span,
+        separator: Separator,
+        fields: &[Field],
+    ) -> Line {
+        let kind = self.kind(fields);
+        let fields = self.push_fields(fields);
         Line {
             span,
             newline,
