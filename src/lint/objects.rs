@@ -15,12 +15,99 @@ const OPPOSITES: &[(&str, &str)] = &[
 ];
 
 pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
-    for unit in &input.syntax.units {
-        for object in unit.inputs.iter().chain(&unit.outputs) {
-            check_object(input, object, out);
+    let mut verdicts = vec![Verdict::Unknown; input.network.objects.len()];
+    for (unit, model) in input.syntax.units.iter().zip(input.units) {
+        let model = model.map(|i| &input.network.units[i]);
+        for (objects, lowered) in [
+            (unit.inputs.as_slice(), model.map(|u| &u.inputs)),
+            (unit.outputs.as_slice(), model.map(|u| &u.outputs)),
+        ] {
+            // Lowering skips objects it cannot read; only a full list lines up with the syntax.
+            let lowered = lowered.filter(|l| l.len() == objects.len());
+            for (k, object) in objects.iter().enumerate() {
+                match lowered.map(|l| l[k].object) {
+                    Some(id) if states_are_sound(input, object, id, &mut verdicts) => {
+                        check_ingredient_lists(input, object, out)
+                    }
+                    _ => check_object(input, object, out),
+                }
+            }
         }
     }
     check_duplicate_objects(input, out);
+}
+
+/// What the states of a hash-consed object show, worked out once per object.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    Unknown,
+    /// No two states conflict (F402) or contradict each other (F403).
+    Sound,
+    Conflicting,
+}
+
+/// Whether [`check_object`] would find nothing in this occurrence of object `id`: its state lines
+/// are as many as the object's distinct states (so none repeats, F401), and the object's state
+/// set has no conflict or contradiction (decided once per object, not once per occurrence).
+fn states_are_sound(
+    input: &FileInput,
+    object: &ObjectSyntax,
+    id: crate::model::ObjectId,
+    verdicts: &mut [Verdict],
+) -> bool {
+    let lines = &input.syntax.lines;
+    let named = object
+        .states
+        .iter()
+        .filter(|&&i| matches!(&lines[i].kind, LineKind::State(s) if s.name.is_some()))
+        .count();
+    let model = input.network.object(id);
+    if named != model.states.len() {
+        return false;
+    }
+    let Some(verdict) = verdicts.get_mut(id.0 as usize) else {
+        return false;
+    };
+    if *verdict == Verdict::Unknown {
+        *verdict = model_verdict(model, &input.network.symbols);
+    }
+    *verdict == Verdict::Sound
+}
+
+/// F402 and F403 on an object's sorted, distinct states.
+fn model_verdict(object: &crate::model::Object, symbols: &crate::model::Interner) -> Verdict {
+    use crate::model::Relation;
+    let states = &object.states;
+    // Sorted by name, so two valued states of one name are neighbours.
+    let valued_twice = states.windows(2).any(|w| {
+        w[0].name == w[1].name && w[0].relation != Relation::None && w[1].relation != Relation::None
+    });
+    let plain = |name: &str| {
+        states
+            .iter()
+            .any(|s| s.relation == Relation::None && symbols.resolve(s.name) == name)
+    };
+    let contains = states
+        .iter()
+        .any(|s| matches!(s.relation, Relation::Ingredients(_)));
+    let contradiction =
+        (contains && plain("empty")) || OPPOSITES.iter().any(|(a, b)| plain(a) && plain(b));
+    if valued_twice || contradiction {
+        Verdict::Conflicting
+    } else {
+        Verdict::Sound
+    }
+}
+
+/// F404 on each ingredient list of an object.
+fn check_ingredient_lists(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnostic>) {
+    for &index in &object.states {
+        if let LineKind::State(state) = &input.syntax.lines[index].kind
+            && state.name.is_some()
+        {
+            check_ingredients(input, state, out);
+        }
+    }
 }
 
 /// A state as compared here: its name and its value's canonical text.

@@ -23,10 +23,7 @@ pub fn parse(source: &Source, file_id: FileId) -> Parsed {
         file_id,
         diagnostics: Vec::new(),
         fields: Vec::with_capacity(source.line_starts().len() * 3),
-        has_controls: source
-            .text
-            .bytes()
-            .any(|b| (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r')) || b == 0x7f),
+        has_controls: has_control_bytes(source.text.as_bytes()),
     };
     for &span in &source.invalid_utf8 {
         parser.diagnostics.push(
@@ -81,6 +78,8 @@ impl<'a> Parser<'a> {
         let start = if bom { '\u{feff}'.len_utf8() } else { 0 };
         let mut lines = Vec::with_capacity(self.source.line_starts().len());
         let mut grouper = UnitGrouper::default();
+        // A unit is rarely under eight lines: enough room that the list seldom grows.
+        grouper.units.reserve(lines.capacity() / 8);
         let mut tokens: Tokens = Vec::with_capacity(16);
         let mut line_start = start;
         while line_start < text.len() {
@@ -990,6 +989,15 @@ fn split_fields(source: &Source, line: Span, tokens: &Tokens) -> (Fields, Separa
             Separator::Tabs
         },
     )
+}
+
+/// Whether `bytes` has a control byte other than TAB, LF and CR. Branch-free over blocks, so
+/// the compiler vectorises it (a byte-at-a-time scan was a quarter of parsing).
+fn has_control_bytes(bytes: &[u8]) -> bool {
+    let control = |b: u8| (b < 0x20) & (b != b'\t') & (b != b'\n') & (b != b'\r') | (b == 0x7f);
+    bytes
+        .chunks(256)
+        .any(|block| block.iter().fold(false, |found, &b| found | control(b)))
 }
 
 fn is_tag(text: &str) -> bool {
