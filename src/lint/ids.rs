@@ -23,7 +23,7 @@ pub fn check_file(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<IdUse> {
     let numbered = |line: &crate::syntax::ast::Line| match &line.kind {
         LineKind::Object(o) => o.tag.number.is_some(),
         LineKind::State(s) => s.tag.number.is_some(),
-        LineKind::Motion(m) => m.tag.number.is_some(),
+        LineKind::Motion(m) => input.syntax.motion(*m).tag.number.is_some(),
         _ => false,
     };
     // Most files carry no ids at all: nothing to check.
@@ -37,7 +37,10 @@ pub fn check_file(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<IdUse> {
         let (kind, tag, label): (char, &Tag, Option<Span>) = match &line.kind {
             LineKind::Object(o) => ('O', &o.tag, o.label),
             LineKind::State(s) => ('S', &s.tag, s.name),
-            LineKind::Motion(m) => ('M', &m.tag, m.label),
+            LineKind::Motion(m) => {
+                let m = input.syntax.motion(*m);
+                ('M', &m.tag, m.label)
+            }
             _ => continue,
         };
         match tag.number {

@@ -8,9 +8,10 @@ use crate::syntax::ast::LineKind;
 
 pub fn check(input: &FileInput, rates: &RateTable, out: &mut Vec<Diagnostic>) {
     for line in &input.syntax.lines {
-        let LineKind::Motion(motion) = &line.kind else {
+        let LineKind::Motion(motion) = line.kind else {
             continue;
         };
+        let motion = input.syntax.motion(motion);
         let Some(label) = motion.label else { continue };
         let name = input.text(label);
         let lookup = if motion.composite.is_some() {

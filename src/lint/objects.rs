@@ -143,7 +143,12 @@ fn check_object(input: &FileInput, object: &ObjectSyntax, out: &mut Vec<Diagnost
         let value = match &state.value {
             Some(StateValue::Object { inner, .. }) => Some(Value::Object(input.text(*inner))),
             Some(StateValue::Ingredients { items, .. }) => {
-                let mut names: Vec<&str> = items.iter().map(|s| input.text(*s)).collect();
+                let mut names: Vec<&str> = input
+                    .syntax
+                    .spans(*items)
+                    .iter()
+                    .map(|s| input.text(*s))
+                    .collect();
                 names.sort_unstable();
                 names.dedup();
                 Some(Value::Ingredients(names))
@@ -259,6 +264,7 @@ fn check_ingredients(input: &FileInput, state: &StateLine, out: &mut Vec<Diagnos
     let Some(StateValue::Ingredients { items, .. }) = &state.value else {
         return;
     };
+    let items = input.syntax.spans(*items);
     let mut first_of: FxHashMap<&str, Span> = FxHashMap::default();
     for (i, item) in items.iter().enumerate() {
         let name = input.text(*item);

@@ -83,12 +83,14 @@ fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
 fn check_case(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
     let labels: Vec<Span> = match &line.kind {
         LineKind::Object(o) => o.label.into_iter().collect(),
-        LineKind::Motion(m) => m.label.into_iter().collect(),
+        LineKind::Motion(m) => input.syntax.motion(*m).label.into_iter().collect(),
         LineKind::State(s) => {
             let mut spans: Vec<Span> = s.name.into_iter().collect();
             match &s.value {
                 Some(StateValue::Object { inner, .. }) => spans.push(*inner),
-                Some(StateValue::Ingredients { items, .. }) => spans.extend(items),
+                Some(StateValue::Ingredients { items, .. }) => {
+                    spans.extend(input.syntax.spans(*items))
+                }
                 _ => {}
             }
             spans

@@ -36,6 +36,7 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
                 }
             }
             LineKind::Motion(motion) => {
+                let motion = input.syntax.motion(*motion);
                 check_times(input, &motion.times, out);
                 if let Some(rate) = motion.rate {
                     let text = input.text(rate);

@@ -79,7 +79,7 @@ impl Vocabulary {
                     }
                 }
                 LineKind::Motion(m) => {
-                    if let Some(label) = m.label {
+                    if let Some(label) = input.syntax.motion(*m).label {
                         self.add(Kind::Motion, input.text(label), input.file, label);
                     }
                 }
@@ -92,7 +92,7 @@ impl Vocabulary {
                             self.add(Kind::Object, input.text(*inner), input.file, *inner)
                         }
                         Some(StateValue::Ingredients { items, .. }) => {
-                            for &item in items {
+                            for &item in input.syntax.spans(*items) {
                                 self.add(Kind::Object, input.text(item), input.file, item);
                             }
                         }

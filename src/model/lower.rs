@@ -47,9 +47,10 @@ impl<'a> Lowerer<'a> {
         let [motion_line] = unit.motions.as_slice() else {
             return None;
         };
-        let LineKind::Motion(motion) = &file.lines[*motion_line].kind else {
+        let LineKind::Motion(motion) = file.lines[*motion_line].kind else {
             return None;
         };
+        let motion = file.motion(motion);
         let label = motion.label?;
         let inputs: Vec<UnitObject> = unit.inputs.iter().filter_map(|o| self.object(o)).collect();
         let outputs: Vec<UnitObject> = unit.outputs.iter().filter_map(|o| self.object(o)).collect();
@@ -148,7 +149,8 @@ impl<'a> Lowerer<'a> {
                     ),
                 },
                 Some(StateValue::Ingredients { items, .. }) => {
-                    let items = items
+                    let items = file
+                        .spans(*items)
                         .iter()
                         .map(|s| network.symbols.intern(source.slice(*s)))
                         .collect();

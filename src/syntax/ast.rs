@@ -9,6 +9,9 @@ use smallvec::SmallVec;
 /// these never touch the allocator in the common case.
 pub type Fields = SmallVec<[Field; 4]>;
 
+/// A parsed file. A [`Line`] owns no heap memory: what varies in length (fields, extra fields,
+/// ingredient items, motion lines) lives in the file's flat lists and a line names where, so a
+/// file of a million lines is a few large buffers, freed without visiting each line.
 #[derive(Debug, Clone, Default)]
 pub struct SyntaxFile {
     /// The file began with a UTF-8 byte order mark (its 3 bytes come before the first line).
@@ -17,6 +20,10 @@ pub struct SyntaxFile {
     pub units: Vec<UnitSyntax>,
     /// The fields of every line, line after line; a [`Line`] names its range.
     pub fields: Vec<Field>,
+    /// Lists of spans named by a [`SpanList`]: extra fields and ingredient items.
+    pub spans: Vec<Span>,
+    /// The contents of the motion lines, named by [`LineKind::Motion`].
+    pub motions: Vec<MotionLine>,
 }
 
 impl SyntaxFile {
@@ -26,7 +33,40 @@ impl SyntaxFile {
             .get(line.fields.start as usize..line.fields.end as usize)
             .unwrap_or(&[])
     }
+
+    /// The spans of a list (extra fields, ingredient items).
+    pub fn spans(&self, list: SpanList) -> &[Span] {
+        self.spans
+            .get(list.start as usize..list.end as usize)
+            .unwrap_or(&[])
+    }
+
+    /// The content of a motion line.
+    pub fn motion(&self, id: MotionId) -> &MotionLine {
+        &self.motions[id.0 as usize]
+    }
 }
+
+/// Where a list of spans is in [`SyntaxFile::spans`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct SpanList {
+    pub start: u32,
+    pub end: u32,
+}
+
+impl SpanList {
+    pub fn len(self) -> usize {
+        (self.end - self.start) as usize
+    }
+
+    pub fn is_empty(self) -> bool {
+        self.start == self.end
+    }
+}
+
+/// A motion line's index in [`SyntaxFile::motions`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MotionId(pub u32);
 
 /// Where a line's fields are in [`SyntaxFile::fields`]. One flat array for the whole file keeps
 /// a line small (a large network has millions of them).
@@ -46,7 +86,8 @@ pub enum Separator {
     Spaces,
 }
 
-#[derive(Debug, Clone)]
+/// `Copy`, so the compiler holds that a line owns no heap memory.
+#[derive(Debug, Clone, Copy)]
 pub struct Line {
     /// The line's content, without its line ending.
     pub span: Span,
@@ -66,7 +107,7 @@ pub struct Field {
     pub raw: Span,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 pub enum LineKind {
     Blank,
     /// `# ...`; `key` is set for `# Key: value` lines such as `# Source:`.
@@ -78,8 +119,8 @@ pub enum LineKind {
     Separator,
     Object(ObjectLine),
     State(StateLine),
-    /// Boxed: motion lines are the largest and the rarest.
-    Motion(Box<MotionLine>),
+    /// Motion lines are the largest and the rarest: kept aside (see [`SyntaxFile::motion`]).
+    Motion(MotionId),
     /// A line whose tag is not one of `O`, `S`, `M`, `//`, `#`.
     Unknown,
 }
@@ -91,7 +132,7 @@ pub struct Tag {
     pub number: Option<(u32, Span)>,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 pub struct ObjectLine {
     pub tag: Tag,
     pub label: Option<Span>,
@@ -100,24 +141,25 @@ pub struct ObjectLine {
     pub category: Option<Span>,
     /// The `!` that marks a goal object.
     pub goal: Option<Span>,
-    /// Fields beyond the ones the format knows.
-    pub extra: Vec<Span>,
+    /// Fields beyond the ones the format knows (see [`SyntaxFile::spans`]).
+    pub extra: SpanList,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 pub struct StateLine {
     pub tag: Tag,
     pub name: Option<Span>,
     pub value: Option<StateValue>,
-    pub extra: Vec<Span>,
+    pub extra: SpanList,
 }
 
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StateValue {
     /// `[label]`; `inner` is the label.
     Object { span: Span, inner: Span },
-    /// `{a,b}`; items are trimmed, empty items (stray commas) are dropped.
-    Ingredients { span: Span, items: Vec<Span> },
+    /// `{a,b}`; items are trimmed, empty items (stray commas) are dropped (see
+    /// [`SyntaxFile::spans`]).
+    Ingredients { span: Span, items: SpanList },
     /// Anything the parser could not read; a diagnostic says why.
     Malformed { span: Span },
 }
@@ -133,7 +175,7 @@ pub struct MotionLine {
     pub performer: Option<Span>,
     /// Weighted FOON's success rate field.
     pub rate: Option<Span>,
-    pub extra: Vec<Span>,
+    pub extra: SpanList,
 }
 
 /// A point in the video.

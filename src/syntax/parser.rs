@@ -23,6 +23,8 @@ pub fn parse(source: &Source, file_id: FileId) -> Parsed {
         file_id,
         diagnostics: Vec::new(),
         fields: Vec::with_capacity(source.line_starts().len() * 3),
+        spans: Vec::new(),
+        motions: Vec::new(),
         has_controls: has_control_bytes(source.text.as_bytes()),
     };
     for &span in &source.invalid_utf8 {
@@ -46,6 +48,10 @@ struct Parser<'a> {
     diagnostics: Vec<Diagnostic>,
     /// Every line's fields, in order (becomes [`SyntaxFile::fields`]).
     fields: Vec<Field>,
+    /// Becomes [`SyntaxFile::spans`].
+    spans: Vec<Span>,
+    /// Becomes [`SyntaxFile::motions`].
+    motions: Vec<MotionLine>,
     /// Whether the text has any control byte at all: one vectorised scan of the file spares a
     /// scan of every token.
     has_controls: bool,
@@ -119,6 +125,8 @@ impl<'a> Parser<'a> {
             lines,
             units,
             fields: std::mem::take(&mut self.fields),
+            spans: std::mem::take(&mut self.spans),
+            motions: std::mem::take(&mut self.motions),
         }
     }
 
@@ -338,7 +346,11 @@ impl<'a> Parser<'a> {
         match letter {
             'O' => LineKind::Object(self.object(tag, fields)),
             'S' => LineKind::State(self.state(tag, fields)),
-            _ => LineKind::Motion(Box::new(self.motion(tag, fields))),
+            _ => {
+                let motion = self.motion(tag, fields);
+                self.motions.push(motion);
+                LineKind::Motion(MotionId(self.motions.len() as u32 - 1))
+            }
         }
     }
 
@@ -388,7 +400,7 @@ impl<'a> Parser<'a> {
                         flag,
                         category: None,
                         goal: None,
-                        extra: Vec::new(),
+                        extra: SpanList::default(),
                     };
                 }
             }
@@ -399,11 +411,12 @@ impl<'a> Parser<'a> {
             flag: None,
             category: None,
             goal: None,
-            extra: Vec::new(),
+            extra: SpanList::default(),
         };
         // Empty fields (a trailing or doubled TAB) are style, reported by the linter; they do not
         // shift the positions of the fields after them.
         let present = fields.iter().skip(2).filter(|f| !f.span.is_empty());
+        let mut extra: SmallVec<[Span; 2]> = SmallVec::new();
         for (index, field) in present.enumerate().map(|(i, f)| (i + 2, f)) {
             let text = self.text(field.span);
             if text == "!" && line.goal.is_none() {
@@ -413,12 +426,13 @@ impl<'a> Parser<'a> {
             } else if index == 3 && line.goal.is_none() {
                 line.category = Some(field.span);
             } else {
-                line.extra.push(field.span);
+                extra.push(field.span);
                 self.report("F103", field.span, "unexpected field on an object line")
                     .set_label("not a moves flag, category or goal marker")
                     .add_note("an object line is `O⇥label⇥flag`, optionally followed by a category number and `!`");
             }
         }
+        line.extra = self.push_spans(&extra);
         line
     }
 
@@ -428,7 +442,7 @@ impl<'a> Parser<'a> {
             tag,
             name,
             value: None,
-            extra: Vec::new(),
+            extra: SpanList::default(),
         };
         let has_more = fields.iter().skip(2).any(|f| !f.span.is_empty());
         // `S⇥under [cooking pan]`: a space where the TAB before the related value belongs.
@@ -462,17 +476,29 @@ impl<'a> Parser<'a> {
             }
         }
         let present = fields.iter().skip(2).filter(|f| !f.span.is_empty());
+        let mut extra: SmallVec<[Span; 2]> = SmallVec::new();
         for (index, field) in present.enumerate().map(|(i, f)| (i + 2, f)) {
             if index == 2 {
                 line.value = Some(self.state_value(field.span));
             } else {
-                line.extra.push(field.span);
+                extra.push(field.span);
                 self.report("F103", field.span, "unexpected field on a state line")
                     .set_label("a state has at most a name and one related value")
                     .add_note("a state line is `S⇥name`, `S⇥name⇥[object]` or `S⇥name⇥{a,b}`");
             }
         }
+        line.extra = self.push_spans(&extra);
         line
+    }
+
+    /// Adds a list to [`SyntaxFile::spans`].
+    fn push_spans(&mut self, spans: &[Span]) -> SpanList {
+        let start = self.spans.len() as u32;
+        self.spans.extend_from_slice(spans);
+        SpanList {
+            start,
+            end: self.spans.len() as u32,
+        }
     }
 
     fn state_value(&mut self, span: Span) -> StateValue {
@@ -493,7 +519,7 @@ impl<'a> Parser<'a> {
                 return StateValue::Malformed { span };
             }
         };
-        let mut items: Vec<Span> = Vec::new();
+        let mut items: SmallVec<[Span; 8]> = SmallVec::new();
         let mut item_start: Option<usize> = None;
         let mut comma_expected_item = true; // at start or after a comma: an item should come
         let mut closed_at = None;
@@ -602,7 +628,7 @@ impl<'a> Parser<'a> {
         &mut self,
         span: Span,
         is_object: bool,
-        items: Vec<Span>,
+        items: SmallVec<[Span; 8]>,
         _close: usize,
         malformed: bool,
     ) -> StateValue {
@@ -613,6 +639,7 @@ impl<'a> Parser<'a> {
             let inner = items[0].cover(*items.last().expect("non-empty"));
             StateValue::Object { span, inner }
         } else {
+            let items = self.push_spans(&items);
             StateValue::Ingredients { span, items }
         }
     }
@@ -646,7 +673,7 @@ impl<'a> Parser<'a> {
             times: Times::None,
             performer: None,
             rate: None,
-            extra: Vec::new(),
+            extra: SpanList::default(),
         };
         let mut next = 0;
         if let Some(&first) = rest.first() {
@@ -663,6 +690,7 @@ impl<'a> Parser<'a> {
                 next = if second.is_some() { 2 } else { 1 };
             }
         }
+        let mut extra: SmallVec<[Span; 2]> = SmallVec::new();
         for &span in &rest[next.min(rest.len())..] {
             let text = self.text(span);
             if line.performer.is_none() && line.rate.is_none() && is_performer(text) {
@@ -672,12 +700,13 @@ impl<'a> Parser<'a> {
             {
                 line.rate = Some(span);
             } else {
-                line.extra.push(span);
+                extra.push(span);
                 self.report("F103", span, "unexpected field on a motion line")
                     .set_label("not a time, performer or rate")
                     .add_note("a motion line is `M⇥label⇥<start,end>`, optionally followed by `Robot|Human` and a success rate");
             }
         }
+        line.extra = self.push_spans(&extra);
         line
     }
 

@@ -53,7 +53,7 @@ fn format_line(out: &mut String, line: &Line, file: &SyntaxFile, source: &Source
             field(out, object.flag.map(text));
             field(out, object.category.map(text));
             field(out, object.goal.map(text));
-            for &extra in &object.extra {
+            for &extra in file.spans(object.extra) {
                 field(out, Some(text(extra)));
             }
         }
@@ -66,18 +66,20 @@ fn format_line(out: &mut String, line: &Line, file: &SyntaxFile, source: &Source
                     let _ = write!(out, "\t[{}]", text(*inner));
                 }
                 Some(StateValue::Ingredients { items, .. }) => {
-                    let mut names: Vec<&str> = items.iter().map(|s| text(*s)).collect();
+                    let mut names: Vec<&str> =
+                        file.spans(*items).iter().map(|s| text(*s)).collect();
                     names.sort_unstable();
                     names.dedup();
                     let _ = write!(out, "\t{{{}}}", names.join(","));
                 }
                 Some(StateValue::Malformed { span }) => field(out, Some(text(*span))),
             }
-            for &extra in &state.extra {
+            for &extra in file.spans(state.extra) {
                 field(out, Some(text(extra)));
             }
         }
         LineKind::Motion(motion) => {
+            let motion = file.motion(*motion);
             tag(out, 'M', &motion.tag, source);
             field(out, motion.label.map(text));
             if motion.composite.is_some() {
@@ -102,7 +104,7 @@ fn format_line(out: &mut String, line: &Line, file: &SyntaxFile, source: &Source
             }
             field(out, motion.performer.map(text));
             field(out, motion.rate.map(text));
-            for &extra in &motion.extra {
+            for &extra in file.spans(motion.extra) {
                 field(out, Some(text(extra)));
             }
         }

@@ -1,0 +1,70 @@
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+use std::time::{Duration, Instant};
+fn best(runs: usize, mut f: impl FnMut()) -> Duration {
+    let mut b = Duration::MAX;
+    for _ in 0..runs {
+        let t = Instant::now();
+        f();
+        b = b.min(t.elapsed());
+    }
+    b
+}
+fn main() {
+    let path = std::env::args().nth(1).unwrap();
+    let source = foon::workspace::read_source(std::path::Path::new(&path)).unwrap();
+    let id = foon::FileId(0);
+    let runs = 25;
+    let parse = best(runs, || {
+        std::hint::black_box(foon::parse(&source, id));
+    });
+    let parsed = foon::parse(&source, id);
+    let lower = best(runs, || {
+        let mut n = foon::model::Network::with_capacity(source.line_starts().len());
+        std::hint::black_box(foon::model::lower_file(&parsed.file, &source, id, &mut n));
+    });
+    let mut network = foon::model::Network::with_capacity(source.line_starts().len());
+    let units = foon::model::lower_file(&parsed.file, &source, id, &mut network);
+    let input = foon::lint::FileInput {
+        file: id,
+        source: &source,
+        syntax: &parsed.file,
+        network: &network,
+        units: &units,
+    };
+    let structure = best(runs, || {
+        let mut d = Vec::new();
+        foon::lint::structure::check(&input, &mut d);
+        std::hint::black_box(d);
+    });
+    let values = best(runs, || {
+        let mut d = Vec::new();
+        foon::lint::values::check(&input, &mut d);
+        std::hint::black_box(d);
+    });
+    let objects = best(runs, || {
+        let mut d = Vec::new();
+        foon::lint::objects::check(&input, &mut d);
+        std::hint::black_box(d);
+    });
+    let ids = best(runs, || {
+        let mut d = Vec::new();
+        std::hint::black_box(foon::lint::ids::check_file(&input, &mut d));
+    });
+    let vocab = best(runs, || {
+        let mut v = foon::lint::vocabulary::Vocabulary::default();
+        v.count_file(&input);
+        std::hint::black_box(v);
+    });
+    let mut dropped = Duration::MAX;
+    for _ in 0..runs {
+        let p = foon::parse(&source, id);
+        let t = Instant::now();
+        drop(p);
+        dropped = dropped.min(t.elapsed());
+    }
+    println!("drop of the syntax tree {dropped:?}");
+    println!(
+        "parse {parse:?} lower {lower:?} structure {structure:?} values {values:?} objects {objects:?} ids {ids:?} vocab {vocab:?}"
+    );
+}
