@@ -20,14 +20,8 @@ pub struct IdUse {
 /// Checks the id usage of one file and returns the id uses to check across files. A file whose
 /// tags all carry the same digit gets one F603 and no id checks.
 pub fn check_file(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<IdUse> {
-    let numbered = |line: &crate::syntax::ast::Line| match &line.kind {
-        LineKind::Object(o) => o.tag.number.is_some(),
-        LineKind::State(s) => s.tag.number.is_some(),
-        LineKind::Motion(m) => input.syntax.motion(*m).tag.number.is_some(),
-        _ => false,
-    };
     // Most files carry no ids at all: nothing to check.
-    if !input.syntax.lines.iter().any(numbered) {
+    if !input.syntax.numbered {
         return Vec::new();
     }
     let mut uses = Vec::new();

@@ -24,6 +24,9 @@ pub struct SyntaxFile {
     pub spans: Vec<Span>,
     /// The contents of the motion lines, named by [`LineKind::Motion`].
     pub motions: Vec<MotionLine>,
+    /// Whether any `O`, `S` or `M` tag carries an id (`O278`): most files have none, and the
+    /// id rules then need not look at a line.
+    pub numbered: bool,
 }
 
 impl SyntaxFile {

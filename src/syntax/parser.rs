@@ -25,6 +25,7 @@ pub fn parse(source: &Source, file_id: FileId) -> Parsed {
         fields: Vec::with_capacity(source.line_starts().len() * 3),
         spans: Vec::new(),
         motions: Vec::new(),
+        numbered: false,
         has_controls: has_control_bytes(source.text.as_bytes()),
     };
     for &span in &source.invalid_utf8 {
@@ -52,6 +53,8 @@ struct Parser<'a> {
     spans: Vec<Span>,
     /// Becomes [`SyntaxFile::motions`].
     motions: Vec<MotionLine>,
+    /// Becomes [`SyntaxFile::numbered`].
+    numbered: bool,
     /// Whether the text has any control byte at all: one vectorised scan of the file spares a
     /// scan of every token.
     has_controls: bool,
@@ -101,7 +104,20 @@ impl<'a> Parser<'a> {
             let content = Span::new(line_start, content_end);
             let newline = Span::new(content_end, next);
             let line = match self.plain_fields(content) {
-                Some(fields) => self.fields_line(content, newline, Separator::Tabs, &fields),
+                Some(fields) => {
+                    // The fields are in place at the end of `self.fields`; the line's kind is
+                    // read from them there (lent out, as `kind` does not touch the list).
+                    let all = std::mem::take(&mut self.fields);
+                    let kind = self.kind(&all[fields.start as usize..]);
+                    self.fields = all;
+                    Line {
+                        span: content,
+                        newline,
+                        separator: Separator::Tabs,
+                        fields,
+                        kind,
+                    }
+                }
                 None => {
                     tokens.clear();
                     let mut lexer = LineToken::lexer(&text[line_start..content_end]);
@@ -127,6 +143,7 @@ impl<'a> Parser<'a> {
             fields: std::mem::take(&mut self.fields),
             spans: std::mem::take(&mut self.spans),
             motions: std::mem::take(&mut self.motions),
+            numbered: self.numbered,
         }
     }
 
@@ -134,7 +151,7 @@ impl<'a> Parser<'a> {
     /// TABs, none with spaces at either end, no `\r` or control character, not a comment. For
     /// it, splitting at the TABs gives what the token-level [`split_fields`] gives, at a
     /// fraction of the cost. `None` for any other line.
-    fn plain_fields(&self, content: Span) -> Option<Fields> {
+    fn plain_fields(&mut self, content: Span) -> Option<FieldRange> {
         if self.has_controls {
             return None;
         }
@@ -143,32 +160,38 @@ impl<'a> Parser<'a> {
         {
             return None;
         }
-        let mut fields = Fields::new();
+        // Written straight into the file's field list, and taken back if the line is not plain.
+        let start = self.fields.len();
         let mut field_start = 0;
         let mut previous = 0u8;
         let mut spaces = false;
+        let mut plain = true;
         for (i, &byte) in bytes.iter().enumerate() {
             match byte {
-                b'\t' if previous == b' ' => return None,
+                b'\t' if previous == b' ' => plain = false,
                 b'\t' => {
                     let raw = content.sub(field_start, i);
-                    fields.push(Field { span: raw, raw });
+                    self.fields.push(Field { span: raw, raw });
                     field_start = i + 1;
                 }
-                b' ' if previous == b'\t' => return None,
+                b' ' if previous == b'\t' => plain = false,
                 b' ' => spaces = true,
-                b'\r' => return None,
+                b'\r' => plain = false,
                 _ => {}
             }
             previous = byte;
         }
         // Without a TAB, spaces may separate fields: that is the token-level path's to decide.
-        if fields.is_empty() && spaces {
+        if !plain || (self.fields.len() == start && spaces) {
+            self.fields.truncate(start);
             return None;
         }
         let raw = content.sub(field_start, bytes.len());
-        fields.push(Field { span: raw, raw });
-        Some(fields)
+        self.fields.push(Field { span: raw, raw });
+        Some(FieldRange {
+            start: start as u32,
+            end: self.fields.len() as u32,
+        })
     }
 
     fn line(&mut self, span: Span, newline: Span, tokens: &Tokens) -> Line {
@@ -331,7 +354,10 @@ impl<'a> Parser<'a> {
         } else {
             let span = tag_span.sub(1, tag_text.len());
             match digits.parse::<u32>() {
-                Ok(n) => Some((n, span)),
+                Ok(n) => {
+                    self.numbered = true;
+                    Some((n, span))
+                }
                 Err(_) => {
                     self.report("F103", span, "identifier is too large")
                         .set_label("does not fit in 32 bits");
@@ -491,6 +517,48 @@ impl<'a> Parser<'a> {
         line
     }
 
+    /// `[label]` or `{a,b}` as nearly every file writes them: one pair of brackets and nothing
+    /// after, no bracket or empty item inside (and no comma in `[..]`). For these the result is
+    /// what the token-level path of [`Parser::state_value`] gives, without running its lexer.
+    fn plain_value(&mut self, span: Span) -> Option<StateValue> {
+        let text = self.text(span);
+        let bytes = text.as_bytes();
+        // Both ends ASCII brackets (so slicing between them is on char boundaries).
+        let ends = (bytes.first().copied(), bytes.last().copied());
+        if bytes.len() < 3 || !matches!(ends, (Some(b'['), Some(b']')) | (Some(b'{'), Some(b'}'))) {
+            return None;
+        }
+        let inner = &text[1..text.len() - 1];
+        if inner
+            .bytes()
+            .any(|b| matches!(b, b'[' | b']' | b'{' | b'}'))
+        {
+            return None;
+        }
+        let trimmed = |piece: &str, offset: usize| {
+            let item = piece.trim();
+            let lead = piece.len() - piece.trim_start().len();
+            (!item.is_empty()).then(|| span.sub(offset + lead, offset + lead + item.len()))
+        };
+        match (bytes[0], bytes[bytes.len() - 1]) {
+            (b'[', b']') if !inner.contains(',') => Some(StateValue::Object {
+                span,
+                inner: trimmed(inner, 1)?,
+            }),
+            (b'{', b'}') => {
+                let mut items: SmallVec<[Span; 8]> = SmallVec::new();
+                let mut offset = 1;
+                for piece in inner.split(',') {
+                    items.push(trimmed(piece, offset)?);
+                    offset += piece.len() + 1;
+                }
+                let items = self.push_spans(&items);
+                Some(StateValue::Ingredients { span, items })
+            }
+            _ => None,
+        }
+    }
+
     /// Adds a list to [`SyntaxFile::spans`].
     fn push_spans(&mut self, spans: &[Span]) -> SpanList {
         let start = self.spans.len() as u32;
@@ -502,6 +570,9 @@ impl<'a> Parser<'a> {
     }
 
     fn state_value(&mut self, span: Span) -> StateValue {
+        if let Some(value) = self.plain_value(span) {
+            return value;
+        }
         let text = self.text(span);
         let mut lexer = ValueToken::lexer(text);
         let open = lexer.next();
