@@ -103,9 +103,20 @@ pub fn lint_text_with(
 pub struct LintedFile {
     pub diagnostics: Vec<Diagnostic>,
     pub id_uses: Vec<ids::IdUse>,
-    /// For each syntax unit, its model unit in the network (if it has a motion, inputs and
-    /// outputs) and the span from its first line to its closing `//`.
-    pub units: Vec<(Option<usize>, Span)>,
+    /// Each syntax unit, in order.
+    pub units: Vec<LintedUnit>,
+}
+
+/// One syntax unit of a linted file.
+#[derive(Debug, Clone, Copy)]
+pub struct LintedUnit {
+    /// Its index among the network's units, if it was lowered to one (it has a motion, inputs
+    /// and outputs).
+    pub model: Option<usize>,
+    /// From its first line to its `//`.
+    pub span: Span,
+    /// Its first line, 1-based.
+    pub line: u32,
 }
 
 /// Parses, lowers into `network` and checks one FOON text file; labels are counted into
@@ -148,17 +159,26 @@ pub fn check_text(
     }
     let id_uses = ids::check_file(&input, &mut diagnostics);
     let lines = &parsed.file.lines;
-    let spans = parsed.file.units.iter().map(|u| {
-        let last = u
-            .terminator
-            .unwrap_or(u.end_line.saturating_sub(1))
-            .min(lines.len().saturating_sub(1));
-        let first = u.first_line.min(last);
-        lines
-            .get(first)
-            .map_or(Span::default(), |l| l.span.cover(lines[last].span))
-    });
-    let units = units.iter().copied().zip(spans).collect();
+    let units = parsed
+        .file
+        .units
+        .iter()
+        .zip(units)
+        .map(|(u, model)| {
+            let last = u
+                .terminator
+                .unwrap_or(u.end_line.saturating_sub(1))
+                .min(lines.len().saturating_sub(1));
+            let first = u.first_line.min(last);
+            LintedUnit {
+                model,
+                span: lines
+                    .get(first)
+                    .map_or(Span::default(), |l| l.span.cover(lines[last].span)),
+                line: first as u32 + 1,
+            }
+        })
+        .collect();
     LintedFile {
         diagnostics,
         id_uses,

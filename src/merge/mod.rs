@@ -319,10 +319,10 @@ fn read_file(file: FileId, source: &crate::source::Source, options: &LintOptions
     let mut units: Vec<UnitRead> = linted
         .units
         .iter()
-        .map(|&(model, span)| UnitRead {
-            model,
+        .map(|u| UnitRead {
+            model: u.model,
             has_error: false,
-            line: source.line_index(span.start as usize) as u32 + 1,
+            line: u.line,
         })
         .collect();
     let mut error_outside = false;
@@ -333,9 +333,9 @@ fn read_file(file: FileId, source: &crate::source::Source, options: &LintOptions
     {
         // Unit spans are in order: the unit holding an error is found by binary search.
         let at = d.span.start;
-        let i = linted.units.partition_point(|(_, u)| u.end < at);
+        let i = linted.units.partition_point(|u| u.span.end < at);
         match linted.units.get(i) {
-            Some((_, u)) if u.start <= at => units[i].has_error = true,
+            Some(u) if u.span.start <= at => units[i].has_error = true,
             _ => error_outside = true,
         }
     }
