@@ -460,11 +460,11 @@ fn merge(
             return Ok(FINDINGS);
         }
     };
-    let text = match format {
-        ConvertTo::Txt => foon::merge::to_text(&merged, &db, provenance),
-        ConvertTo::Json => foon::merge::to_json(&merged, &db, provenance),
+    let parts = match format {
+        ConvertTo::Txt => foon::merge::to_text_parts(&merged, &db, provenance),
+        ConvertTo::Json => vec![foon::merge::to_json(&merged, &db, provenance)],
     };
-    emit(output, &text)?;
+    emit_parts(output, &parts)?;
     // Merge's own findings in full; other lint warnings only as a count (that is `foon lint`'s job).
     let own = |d: &&Diagnostic| {
         matches!(d.code, "F601" | "F602" | "F951" | "F952" | "F961")
@@ -937,6 +937,26 @@ fn write_file(path: &Path, text: &str) -> Result<(), InputError> {
         path: path.to_path_buf(),
         error,
     })
+}
+
+/// Writes `parts`, one after another, to `output` or to stdout when there is none.
+fn emit_parts(output: Option<&Path>, parts: &[String]) -> Result<(), InputError> {
+    match output {
+        Some(path) => atomic::write_parts_atomically(path, parts).map_err(|error| InputError {
+            path: path.to_path_buf(),
+            error,
+        }),
+        None => {
+            let mut out = std::io::stdout().lock();
+            for part in parts {
+                // A closed pipe (`foon merge | head`) ends the output, as `print!` would not.
+                if std::io::Write::write_all(&mut out, part.as_bytes()).is_err() {
+                    break;
+                }
+            }
+            Ok(())
+        }
+    }
 }
 
 /// Writes `text` to `output`, or to stdout when there is none.

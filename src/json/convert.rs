@@ -206,9 +206,9 @@ pub fn units_from_document(
         };
         let line = record.sources.first().map_or(1, |s| s.line);
         units.push(FunctionalUnit {
-            inputs,
+            inputs: inputs.into(),
             motion,
-            outputs,
+            outputs: outputs.into(),
             origin: Origin {
                 file,
                 span: Span::default(),
@@ -393,7 +393,7 @@ pub fn units_from_foon_api(
                     MotionTimes::Assumed
                 }
                 (Some(s), Some(e)) => match (seconds(s), seconds(e)) {
-                    (Some(s), Some(e)) => MotionTimes::Intervals(vec![(s, e)]),
+                    (Some(s), Some(e)) => MotionTimes::Intervals(smallvec::smallvec![(s, e)]),
                     _ => MotionTimes::None,
                 },
                 _ => MotionTimes::None,

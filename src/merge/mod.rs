@@ -376,16 +376,40 @@ fn with_sources<'a>(
 /// The merged network as FOON text (label dialect), with `# from: FILE:LINE` comments before
 /// each unit when `provenance` is set.
 pub fn to_text(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    let units = with_sources(merged, db, provenance).map(|(unit, copies)| {
-        (
-            unit,
-            copies
-                .into_iter()
-                .map(|(file, line)| format!("from: {file}:{line}"))
-                .collect(),
-        )
-    });
-    crate::output::text::write_units(&[], units, &merged.network)
+    to_text_parts(merged, db, provenance).concat()
+}
+
+/// [`to_text`] in parts that follow each other, rendered in parallel: a merged network can be a
+/// million units, and the parts can be written one after another without joining them.
+pub fn to_text_parts(merged: &Merged, db: &SourceDb, provenance: bool) -> Vec<String> {
+    use rayon::prelude::*;
+    const PART: usize = 16_384;
+    let network = &merged.network;
+    let rendered = network
+        .units
+        .par_chunks(PART)
+        .zip(merged.sources.par_chunks(PART))
+        .map(|(units, sources)| {
+            let mut out = String::with_capacity(units.len() * 160);
+            let mut cache = crate::output::text::StateCache::default();
+            for (unit, copies) in units.iter().zip(sources) {
+                let comments: Vec<String> = if provenance {
+                    copies
+                        .iter()
+                        .map(|p| format!("from: {}:{}", db.get(p.file).name, p.line))
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                crate::output::text::write_unit_cached(
+                    &mut out, unit, network, &comments, &mut cache,
+                );
+            }
+            out
+        });
+    std::iter::once("//\n".to_string())
+        .chain(rendered.collect::<Vec<String>>())
+        .collect()
 }
 
 /// The merged network as foon's JSON document; `sources` per unit when `provenance` is set.

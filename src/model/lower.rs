@@ -52,8 +52,8 @@ impl<'a> Lowerer<'a> {
         };
         let motion = file.motion(motion);
         let label = motion.label?;
-        let inputs: Vec<UnitObject> = unit.inputs.iter().filter_map(|o| self.object(o)).collect();
-        let outputs: Vec<UnitObject> = unit.outputs.iter().filter_map(|o| self.object(o)).collect();
+        let inputs: UnitObjects = unit.inputs.iter().filter_map(|o| self.object(o)).collect();
+        let outputs: UnitObjects = unit.outputs.iter().filter_map(|o| self.object(o)).collect();
         if inputs.is_empty() || outputs.is_empty() {
             return None;
         }

@@ -12,4 +12,6 @@ pub use interner::{Interner, Symbol};
 pub use lower::lower_file;
 pub use network::{Network, NetworkIndex};
 pub use object::{Object, ObjectId, ObjectTable, Relation, State};
-pub use unit::{FunctionalUnit, Motion, MotionTimes, Origin, Performer, UnitKey, UnitObject};
+pub use unit::{
+    FunctionalUnit, Motion, MotionTimes, Origin, Performer, UnitKey, UnitObject, UnitObjects,
+};

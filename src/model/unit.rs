@@ -10,8 +10,8 @@ pub enum MotionTimes {
     #[default]
     None,
     Assumed,
-    /// `(start, end)` in seconds.
-    Intervals(Vec<(u32, u32)>),
+    /// `(start, end)` in seconds; nearly always one, kept inline.
+    Intervals(smallvec::SmallVec<[(u32, u32); 1]>),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,11 +56,15 @@ pub struct Origin {
     pub line: u32,
 }
 
+/// A unit's inputs or outputs: a few objects, kept inline (a merge makes a million units, and
+/// two heap buffers each were a tenth of its allocations).
+pub type UnitObjects = smallvec::SmallVec<[UnitObject; 3]>;
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct FunctionalUnit {
-    pub inputs: Vec<UnitObject>,
+    pub inputs: UnitObjects,
     pub motion: Motion,
-    pub outputs: Vec<UnitObject>,
+    pub outputs: UnitObjects,
     pub origin: Origin,
 }
 

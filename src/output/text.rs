@@ -11,12 +11,14 @@ pub fn write_unit(out: &mut String, unit: &FunctionalUnit, network: &Network, co
 }
 
 /// The state lines of each object, rendered once: networks repeat objects across many units.
+/// A map, not a table of every object: a part of a large network sees few of its objects.
 #[derive(Default)]
 pub struct StateCache {
-    lines: Vec<Option<Box<str>>>,
+    lines: rustc_hash::FxHashMap<u32, Box<str>>,
 }
 
-fn write_unit_cached(
+/// [`write_unit`] with a cache of rendered state lines shared across calls.
+pub fn write_unit_cached(
     out: &mut String,
     unit: &FunctionalUnit,
     network: &Network,
@@ -89,13 +91,10 @@ fn write_object(out: &mut String, object: &UnitObject, network: &Network, cache:
         out.push_str("\t!");
     }
     out.push('\n');
-    let index = object.object.0 as usize;
-    if cache.lines.len() <= index {
-        cache
-            .lines
-            .resize(network.objects.len().max(index + 1), None);
-    }
-    let lines = cache.lines[index].get_or_insert_with(|| state_lines(model, network).into());
+    let lines = cache
+        .lines
+        .entry(object.object.0)
+        .or_insert_with(|| state_lines(model, network).into());
     out.push_str(lines);
 }
 
