@@ -97,8 +97,18 @@ pub(super) fn report_conflicts(
         f.sort_unstable();
         f
     };
+    // Copies are nearly always written in the same order: then no sorting is needed.
+    let in_order = |a: &[crate::model::UnitObject], b: &[crate::model::UnitObject]| {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| x.object == y.object && x.moves == y.moves)
+    };
+    let same_flags = (in_order(&first.inputs, &copy.inputs)
+        && in_order(&first.outputs, &copy.outputs))
+        || flags(first) == flags(copy);
     let motion = network.symbols.resolve(copy.motion.label);
-    if flags(first) != flags(copy) {
+    if !same_flags {
         out.push(
             Diagnostic::new(
                 "F951",

@@ -109,6 +109,10 @@ pub fn merge_with_progress(
             .collect()
     };
     let mut state = Absorbed::new(options.level);
+    // A unit takes a dozen lines or more: room for all, so the list of a large merge is not
+    // copied as it grows (untouched room costs no memory).
+    let lines: usize = sources.iter().map(|(_, s)| s.line_starts().len()).sum();
+    state.reader.units.reserve(lines / 12);
     let mut pending: Vec<(FileId, FileRead)> = Vec::new();
     let mut absorbed = 0;
     for part in sources.chunks(chunk).map(Some).chain(std::iter::once(None)) {
