@@ -490,6 +490,9 @@ fn merge(
     if other > 0 {
         eprintln!("({other} other lint warnings in the input; `foon lint` lists them, and more)");
     }
+    // The process ends next: freeing millions of units and the input text one by one would
+    // only delay the exit (a tenth of a second at 1M units).
+    std::mem::forget((merged, parts, db));
     Ok(0)
 }
 

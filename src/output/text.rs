@@ -98,30 +98,43 @@ fn write_object(out: &mut String, object: &UnitObject, network: &Network, cache:
     out.push_str(lines);
 }
 
-/// `S⇥state` lines of an object, in alphabetical order.
+/// `S⇥state` lines of an object, in alphabetical order. Rendered into one buffer and sorted as
+/// ranges of it: a merged network renders millions of objects.
 fn state_lines(model: &crate::model::Object, network: &Network) -> String {
     let symbols = &network.symbols;
-    let mut states: Vec<String> = model
-        .states
-        .iter()
-        .map(|s| {
-            let name = symbols.resolve(s.name);
-            match &s.relation {
-                Relation::None => name.to_string(),
-                Relation::Object(o) => format!("{name}\t[{}]", symbols.resolve(*o)),
-                Relation::Ingredients(items) => {
-                    let mut names: Vec<&str> = items.iter().map(|i| symbols.resolve(*i)).collect();
-                    names.sort_unstable();
-                    format!("{name}\t{{{}}}", names.join(","))
-                }
+    let mut text = String::new();
+    let mut ranges: smallvec::SmallVec<[(usize, usize); 8]> = smallvec::SmallVec::new();
+    for state in model.states.iter() {
+        let start = text.len();
+        text.push_str(symbols.resolve(state.name));
+        match &state.relation {
+            Relation::None => {}
+            Relation::Object(o) => {
+                text.push_str("\t[");
+                text.push_str(symbols.resolve(*o));
+                text.push(']');
             }
-        })
-        .collect();
-    states.sort_unstable();
-    let mut out = String::new();
-    for state in states {
+            Relation::Ingredients(items) => {
+                let mut names: smallvec::SmallVec<[&str; 8]> =
+                    items.iter().map(|i| symbols.resolve(*i)).collect();
+                names.sort_unstable();
+                text.push_str("\t{");
+                for (i, name) in names.iter().enumerate() {
+                    if i > 0 {
+                        text.push(',');
+                    }
+                    text.push_str(name);
+                }
+                text.push('}');
+            }
+        }
+        ranges.push((start, text.len()));
+    }
+    ranges.sort_unstable_by(|a, b| text[a.0..a.1].cmp(&text[b.0..b.1]));
+    let mut out = String::with_capacity(text.len() + 3 * ranges.len());
+    for (start, end) in ranges {
         out.push_str("S\t");
-        out.push_str(&state);
+        out.push_str(&text[start..end]);
         out.push('\n');
     }
     out
