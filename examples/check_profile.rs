@@ -17,7 +17,7 @@ fn main() {
     let mut best = std::time::Duration::MAX;
     for _ in 0..runs {
         let t = std::time::Instant::now();
-        let mut network = foon::model::Network::with_capacity(source.line_starts().len());
+        let mut network = foon::model::Network::with_capacity(source.line_count());
         let mut words = foon::lint::vocabulary::Vocabulary::default();
         let linted = foon::lint::check_text(
             &source,

@@ -20,10 +20,10 @@ fn main() {
     });
     let parsed = foon::parse(&source, id);
     let lower = best(runs, || {
-        let mut n = foon::model::Network::with_capacity(source.line_starts().len());
+        let mut n = foon::model::Network::with_capacity(source.line_count());
         std::hint::black_box(foon::model::lower_file(&parsed.file, &source, id, &mut n));
     });
-    let mut network = foon::model::Network::with_capacity(source.line_starts().len());
+    let mut network = foon::model::Network::with_capacity(source.line_count());
     let units = foon::model::lower_file(&parsed.file, &source, id, &mut network);
     let input = foon::lint::FileInput {
         file: id,

@@ -56,19 +56,18 @@ pub struct FileId(pub u32);
 pub struct Source {
     pub name: String,
     pub text: String,
-    line_starts: Vec<usize>,
+    /// Built on first use: most files of a large merge never need a line number.
+    line_starts: std::sync::OnceLock<Vec<usize>>,
     /// Byte offsets (in `text`) where invalid UTF-8 was replaced.
     pub invalid_utf8: Vec<Span>,
 }
 
 impl Source {
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Source {
-        let text = text.into();
-        let line_starts = line_starts(&text);
         Source {
             name: name.into(),
-            text,
-            line_starts,
+            text: text.into(),
+            line_starts: std::sync::OnceLock::new(),
             invalid_utf8: Vec::new(),
         }
     }
@@ -107,12 +106,21 @@ impl Source {
     }
 
     pub fn line_starts(&self) -> &[usize] {
-        &self.line_starts
+        self.line_starts.get_or_init(|| line_starts(&self.text))
+    }
+
+    /// The number of lines (as many as [`Source::line_starts`] has), counted without building
+    /// the index: for sizing buffers.
+    pub fn line_count(&self) -> usize {
+        match self.line_starts.get() {
+            Some(starts) => starts.len(),
+            None => 1 + self.text.bytes().filter(|&b| b == b'\n').count(),
+        }
     }
 
     /// 0-based line index of a byte offset.
     pub fn line_index(&self, offset: usize) -> usize {
-        match self.line_starts.binary_search(&offset) {
+        match self.line_starts().binary_search(&offset) {
             Ok(line) => line,
             Err(next) => next - 1,
         }
@@ -122,7 +130,7 @@ impl Source {
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());
         let line = self.line_index(offset);
-        let start = self.line_starts[line];
+        let start = self.line_starts()[line];
         let column = self
             .text
             .get(start..offset)
@@ -132,7 +140,7 @@ impl Source {
 
     /// Byte offset of a 1-based line and column (in characters); clamps to the text.
     pub fn offset_of(&self, line: usize, column: usize) -> usize {
-        let Some(&start) = self.line_starts.get(line.saturating_sub(1)) else {
+        let Some(&start) = self.line_starts().get(line.saturating_sub(1)) else {
             return self.text.len();
         };
         let rest = &self.text[start..];
@@ -230,7 +238,7 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceDb {
             .sources
             .get(id.0 as usize)
             .ok_or(codespan_reporting::files::Error::FileMissing)?;
-        let starts = &source.line_starts;
+        let starts = source.line_starts();
         let start =
             *starts
                 .get(line_index)

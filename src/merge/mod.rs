@@ -111,7 +111,7 @@ pub fn merge_with_progress(
     let mut state = Absorbed::new(options.level);
     // A unit takes a dozen lines or more: room for all, so the list of a large merge is not
     // copied as it grows (untouched room costs no memory).
-    let lines: usize = sources.iter().map(|(_, s)| s.line_starts().len()).sum();
+    let lines: usize = sources.iter().map(|(_, s)| s.line_count()).sum();
     state.reader.units.reserve(lines / 12);
     let mut pending: Vec<(FileId, FileRead)> = Vec::new();
     let mut absorbed = 0;
@@ -290,7 +290,7 @@ enum FileRead {
 }
 
 fn read_file(file: FileId, source: &crate::source::Source, options: &LintOptions) -> FileRead {
-    let mut network = Network::with_capacity(source.line_starts().len());
+    let mut network = Network::with_capacity(source.line_count());
     if lint::is_json(&source.name) {
         return match json::read(source, file, &mut network) {
             Ok(JsonContent::Units(list)) => {

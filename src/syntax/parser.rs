@@ -22,7 +22,7 @@ pub fn parse(source: &Source, file_id: FileId) -> Parsed {
         source,
         file_id,
         diagnostics: Vec::new(),
-        fields: Vec::with_capacity(source.line_starts().len() * 3),
+        fields: Vec::with_capacity(source.line_count() * 3),
         spans: Vec::new(),
         motions: Vec::new(),
         numbered: false,
@@ -85,7 +85,7 @@ impl<'a> Parser<'a> {
         let bytes = text.as_bytes();
         let bom = text.starts_with('\u{feff}');
         let start = if bom { '\u{feff}'.len_utf8() } else { 0 };
-        let mut lines = Vec::with_capacity(self.source.line_starts().len());
+        let mut lines = Vec::with_capacity(self.source.line_count());
         let mut grouper = UnitGrouper::default();
         // A unit is rarely under eight lines: enough room that the list seldom grows.
         grouper.units.reserve(lines.capacity() / 8);
