@@ -14,8 +14,9 @@ use std::hash::BuildHasher;
 pub(super) struct Deduplicator {
     /// For levels 1 and 2: objects mapped to the coarser objects the level compares.
     coarse: Option<Coarsener>,
-    /// Slots of the kept units (their index in the merged network), hashed by key.
-    table: HashTable<u32>,
+    /// Slots of the kept units (their index in the merged network) with 32 bits of their key's
+    /// hash, so the table grows without visiting the keys.
+    table: HashTable<(u32, u32)>,
     /// The kept units' keys, one after another: motion, input count, inputs, outputs.
     words: Vec<u32>,
     /// Where each kept unit's key starts in `words`, and one past the last key.
@@ -24,8 +25,14 @@ pub(super) struct Deduplicator {
     scratch: Vec<u32>,
 }
 
-fn hash_words(words: &[u32]) -> u64 {
-    rustc_hash::FxBuildHasher.hash_one(words)
+fn hash_words(words: &[u32]) -> u32 {
+    let h = rustc_hash::FxBuildHasher.hash_one(words);
+    (h ^ (h >> 32)) as u32
+}
+
+/// A 32-bit hash spread over the 64 bits the table takes its bucket and tag from.
+fn spread(hash: u32) -> u64 {
+    u64::from(hash) | (u64::from(hash) << 32)
 }
 
 impl Deduplicator {
@@ -62,15 +69,16 @@ impl Deduplicator {
         let (words, starts) = (&self.words, &self.starts);
         let key_of =
             |slot: u32| &words[starts[slot as usize] as usize..starts[slot as usize + 1] as usize];
+        let hash = hash_words(scratch);
         let entry = self.table.entry(
-            hash_words(scratch),
-            |&slot| key_of(slot) == scratch.as_slice(),
-            |&slot| hash_words(key_of(slot)),
+            spread(hash),
+            |&(slot, h)| h == hash && key_of(slot) == scratch.as_slice(),
+            |&(_, h)| spread(h),
         );
         match entry {
-            Entry::Occupied(kept) => Some(*kept.get() as usize),
+            Entry::Occupied(kept) => Some(kept.get().0 as usize),
             Entry::Vacant(place) => {
-                place.insert((self.starts.len() - 1) as u32);
+                place.insert(((self.starts.len() - 1) as u32, hash));
                 self.words.extend_from_slice(scratch);
                 self.starts.push(self.words.len() as u32);
                 None

@@ -70,10 +70,12 @@ impl Object {
 pub struct ObjectId(pub u32);
 
 /// The hash-consing table of objects. Lookups hash the label and the sorted states directly,
-/// so finding an object that is already there allocates nothing.
+/// so finding an object that is already there allocates nothing. Each entry keeps 32 bits of
+/// its object's hash: growing the table then rehashes without visiting the objects, and a
+/// lookup visits an object only when those bits match.
 #[derive(Default, Clone)]
 pub struct ObjectTable {
-    table: hashbrown::HashTable<ObjectId>,
+    table: hashbrown::HashTable<(ObjectId, u32)>,
     objects: Vec<Object>,
 }
 
@@ -85,21 +87,28 @@ impl std::fmt::Debug for ObjectTable {
     }
 }
 
-fn hash_parts(label: Symbol, states: &[State]) -> u64 {
+/// A 32-bit hash of an object, spread over 64 bits for the table (which takes its bucket from
+/// the low bits and its tag from the high ones).
+fn hash_parts(label: Symbol, states: &[State]) -> u32 {
     use std::hash::{BuildHasher, Hash, Hasher};
     let mut hasher = rustc_hash::FxBuildHasher.build_hasher();
     label.hash(&mut hasher);
     states.hash(&mut hasher);
-    hasher.finish()
+    let h = hasher.finish();
+    (h ^ (h >> 32)) as u32
+}
+
+fn spread(hash: u32) -> u64 {
+    u64::from(hash) | (u64::from(hash) << 32)
 }
 
 impl ObjectTable {
     pub fn intern(&mut self, object: Object) -> ObjectId {
         let hash = hash_parts(object.label, &object.states);
-        if let Some(&id) = self
-            .table
-            .find(hash, |id| self.objects[id.0 as usize] == object)
-        {
+        let objects = &self.objects;
+        if let Some(&(id, _)) = self.table.find(spread(hash), |&(id, h)| {
+            h == hash && objects[id.0 as usize] == object
+        }) {
             return id;
         }
         self.insert(hash, object)
@@ -112,9 +121,9 @@ impl ObjectTable {
         states.dedup();
         let hash = hash_parts(label, states);
         let objects = &self.objects;
-        if let Some(&id) = self.table.find(hash, |id| {
+        if let Some(&(id, _)) = self.table.find(spread(hash), |&(id, h)| {
             let o = &objects[id.0 as usize];
-            o.label == label && *o.states == **states
+            h == hash && o.label == label && *o.states == **states
         }) {
             return id;
         }
@@ -127,23 +136,16 @@ impl ObjectTable {
         )
     }
 
-    fn insert(&mut self, hash: u64, object: Object) -> ObjectId {
+    fn insert(&mut self, hash: u32, object: Object) -> ObjectId {
         let id = ObjectId(self.objects.len() as u32);
         self.objects.push(object);
-        let objects = &self.objects;
-        self.table.insert_unique(hash, id, |id| {
-            let o = &objects[id.0 as usize];
-            hash_parts(o.label, &o.states)
-        });
+        self.table
+            .insert_unique(spread(hash), (id, hash), |&(_, h)| spread(h));
         id
     }
 
     pub fn reserve(&mut self, additional: usize) {
-        let objects = &self.objects;
-        self.table.reserve(additional, |id| {
-            let o = &objects[id.0 as usize];
-            hash_parts(o.label, &o.states)
-        });
+        self.table.reserve(additional, |&(_, h)| spread(h));
         self.objects.reserve(additional);
     }
 
@@ -155,8 +157,10 @@ impl ObjectTable {
     pub fn find(&self, object: &Object) -> Option<ObjectId> {
         let hash = hash_parts(object.label, &object.states);
         self.table
-            .find(hash, |id| self.objects[id.0 as usize] == *object)
-            .copied()
+            .find(spread(hash), |&(id, h)| {
+                h == hash && self.objects[id.0 as usize] == *object
+            })
+            .map(|&(id, _)| id)
     }
 
     pub fn get(&self, id: ObjectId) -> &Object {
