@@ -460,11 +460,10 @@ fn merge(
             return Ok(FINDINGS);
         }
     };
-    let parts = match format {
-        ConvertTo::Txt => foon::merge::to_text_parts(&merged, &db, provenance),
-        ConvertTo::Json => vec![foon::merge::to_json(&merged, &db, provenance)],
-    };
-    emit_parts(output, &parts)?;
+    emit_with(output, |out| match format {
+        ConvertTo::Txt => foon::merge::write_text(&merged, &db, provenance, out),
+        ConvertTo::Json => foon::merge::write_json(&merged, &db, provenance, out),
+    })?;
     // Merge's own findings in full; other lint warnings only as a count (that is `foon lint`'s job).
     let own = |d: &&Diagnostic| {
         matches!(d.code, "F601" | "F602" | "F951" | "F952" | "F961")
@@ -492,7 +491,7 @@ fn merge(
     }
     // The process ends next: freeing millions of units and the input text one by one would
     // only delay the exit (a tenth of a second at 1M units).
-    std::mem::forget((merged, parts, db));
+    std::mem::forget((merged, db));
     Ok(0)
 }
 
@@ -942,21 +941,20 @@ fn write_file(path: &Path, text: &str) -> Result<(), InputError> {
     })
 }
 
-/// Writes `parts`, one after another, to `output` or to stdout when there is none.
-fn emit_parts(output: Option<&Path>, parts: &[String]) -> Result<(), InputError> {
+/// Writes what `write` writes to `output` (atomically), or to stdout when there is none.
+fn emit_with(
+    output: Option<&Path>,
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<(), InputError> {
     match output {
-        Some(path) => atomic::write_parts_atomically(path, parts).map_err(|error| InputError {
+        Some(path) => atomic::write_atomically_with(path, write).map_err(|error| InputError {
             path: path.to_path_buf(),
             error,
         }),
         None => {
-            let mut out = std::io::stdout().lock();
-            for part in parts {
-                // A closed pipe (`foon merge | head`) ends the output, as `print!` would not.
-                if std::io::Write::write_all(&mut out, part.as_bytes()).is_err() {
-                    break;
-                }
-            }
+            let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+            // A closed pipe (`foon merge | head`) just ends the output.
+            let _ = write(&mut out).and_then(|()| std::io::Write::flush(&mut out));
             Ok(())
         }
     }

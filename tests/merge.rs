@@ -135,6 +135,74 @@ fn json_output_carries_sources() {
     assert!(copies > units.len());
 }
 
+/// The JSON is written a unit at a time (a merged network can be a million units); it must be
+/// exactly what serde_json makes of the whole document, with and without provenance, and for
+/// an empty network. Text output in parts must equal the text of the whole.
+#[test]
+fn streamed_output_equals_the_whole_document() {
+    // Enough units for several parts (a few thousand units each).
+    let mut db = foon::workspace::read_sources(&[PathBuf::from("subgraphs")]).expect("reads");
+    db.add(foon::Source::new(
+        "synthetic.txt",
+        foon::synthetic::generate(20_000, 3),
+    ));
+    let merged = foon::merge::merge(&db, &Default::default()).expect("merges");
+    assert!(
+        merged.network.units.len() > 10_000,
+        "{}",
+        merged.network.units.len()
+    );
+    for provenance in [false, true] {
+        let units = merged
+            .network
+            .units
+            .iter()
+            .zip(&merged.sources)
+            .map(|(u, s)| {
+                let sources = if provenance {
+                    s.iter()
+                        .map(|p| foon::json::SourceRecord {
+                            file: db.get(p.file).name.clone(),
+                            line: p.line,
+                        })
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                (u, sources)
+            });
+        let document = foon::json::document_from_units(units, &merged.network);
+        let whole = serde_json::to_string_pretty(&document).unwrap() + "\n";
+        assert_eq!(foon::merge::to_json(&merged, &db, provenance), whole);
+        let mut text = String::from("//\n");
+        let mut cache = foon::output::text::StateCache::default();
+        for (unit, copies) in merged.network.units.iter().zip(&merged.sources) {
+            let comments: Vec<String> = if provenance {
+                copies
+                    .iter()
+                    .map(|p| format!("from: {}:{}", db.get(p.file).name, p.line))
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            foon::output::text::write_unit_cached(
+                &mut text,
+                unit,
+                &merged.network,
+                &comments,
+                &mut cache,
+            );
+        }
+        assert_eq!(foon::merge::to_text(&merged, &db, provenance), text);
+    }
+    let empty = foon::merge::merge(&foon::SourceDb::new(), &Default::default()).expect("merges");
+    let document = foon::json::document_from_units([], &empty.network);
+    assert_eq!(
+        foon::merge::to_json(&empty, &foon::SourceDb::new(), true),
+        serde_json::to_string_pretty(&document).unwrap() + "\n"
+    );
+}
+
 fn write(dir: &Path, name: &str, text: &str) -> String {
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();

@@ -265,51 +265,57 @@ fn record_from_object(object: &UnitObject, network: &Network) -> UnitObjectRecor
     }
 }
 
-/// foon's own document for `units`; `sources` gives each unit's provenance (may be empty).
+/// foon's subgraph document of `units`, each with the copies it was read from.
 pub fn document_from_units<'a>(
     units: impl IntoIterator<Item = (&'a FunctionalUnit, Vec<SourceRecord>)>,
     network: &Network,
 ) -> SubgraphDocument {
-    let units = units
-        .into_iter()
-        .map(|(unit, sources)| {
-            let m = &unit.motion;
-            let times = match &m.times {
-                MotionTimes::None => None,
-                MotionTimes::Assumed => Some(TimesRecord::Word("assumed".into())),
-                MotionTimes::Intervals(list) => Some(TimesRecord::Intervals(
-                    list.iter().map(|&(s, e)| [s, e]).collect(),
-                )),
-            };
-            UnitRecord {
-                inputs: unit
-                    .inputs
-                    .iter()
-                    .map(|o| record_from_object(o, network))
-                    .collect(),
-                motion: MotionRecord {
-                    label: network.symbols.resolve(m.label).to_string(),
-                    composite: m.composite,
-                    times,
-                    performer: m.performer.map(|p| match p {
-                        Performer::Robot => "robot".to_string(),
-                        Performer::Human => "human".to_string(),
-                    }),
-                    rate: m.rate,
-                },
-                outputs: unit
-                    .outputs
-                    .iter()
-                    .map(|o| record_from_object(o, network))
-                    .collect(),
-                sources,
-            }
-        })
-        .collect();
     SubgraphDocument {
         format: SUBGRAPH_FORMAT.to_string(),
         version: 1,
-        units,
+        units: units
+            .into_iter()
+            .map(|(unit, sources)| unit_record(unit, sources, network))
+            .collect(),
+    }
+}
+
+/// One unit of foon's subgraph document.
+pub fn unit_record(
+    unit: &FunctionalUnit,
+    sources: Vec<SourceRecord>,
+    network: &Network,
+) -> UnitRecord {
+    let m = &unit.motion;
+    let times = match &m.times {
+        MotionTimes::None => None,
+        MotionTimes::Assumed => Some(TimesRecord::Word("assumed".into())),
+        MotionTimes::Intervals(list) => Some(TimesRecord::Intervals(
+            list.iter().map(|&(s, e)| [s, e]).collect(),
+        )),
+    };
+    UnitRecord {
+        inputs: unit
+            .inputs
+            .iter()
+            .map(|o| record_from_object(o, network))
+            .collect(),
+        motion: MotionRecord {
+            label: network.symbols.resolve(m.label).to_string(),
+            composite: m.composite,
+            times,
+            performer: m.performer.map(|p| match p {
+                Performer::Robot => "robot".to_string(),
+                Performer::Human => "human".to_string(),
+            }),
+            rate: m.rate,
+        },
+        outputs: unit
+            .outputs
+            .iter()
+            .map(|o| record_from_object(o, network))
+            .collect(),
+        sources,
     }
 }
 

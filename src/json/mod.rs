@@ -4,7 +4,7 @@
 pub mod convert;
 pub mod records;
 
-pub use convert::{document_from_units, object_from_record, units_from_document};
+pub use convert::{document_from_units, object_from_record, unit_record, units_from_document};
 pub use records::*;
 
 use crate::diagnostic::Diagnostic;

@@ -353,83 +353,118 @@ fn read_file(file: FileId, source: &crate::source::Source, options: &LintOptions
     }
 }
 
-/// Each unit with its copies' provenance as `(file name, line)`, or none when not wanted.
-fn with_sources<'a>(
-    merged: &'a Merged,
-    db: &'a SourceDb,
-    provenance: bool,
-) -> impl Iterator<Item = (&'a crate::model::FunctionalUnit, Vec<(&'a str, u32)>)> + 'a {
-    merged
-        .network
-        .units
-        .iter()
-        .zip(&merged.sources)
-        .map(move |(unit, sources)| {
-            let copies = if provenance {
-                sources
-                    .iter()
-                    .map(|p| (db.get(p.file).name.as_str(), p.line))
-                    .collect()
-            } else {
-                Vec::new()
-            };
-            (unit, copies)
-        })
-}
-
 /// The merged network as FOON text (label dialect), with `# from: FILE:LINE` comments before
 /// each unit when `provenance` is set.
 pub fn to_text(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    to_text_parts(merged, db, provenance).concat()
-}
-
-/// [`to_text`] in parts that follow each other, rendered in parallel: a merged network can be a
-/// million units, and the parts can be written one after another without joining them.
-pub fn to_text_parts(merged: &Merged, db: &SourceDb, provenance: bool) -> Vec<String> {
-    use rayon::prelude::*;
-    const PART: usize = 16_384;
-    let network = &merged.network;
-    let rendered = network
-        .units
-        .par_chunks(PART)
-        .zip(merged.sources.par_chunks(PART))
-        .map(|(units, sources)| {
-            let mut out = String::with_capacity(units.len() * 160);
-            let mut cache = crate::output::text::StateCache::default();
-            for (unit, copies) in units.iter().zip(sources) {
-                let comments: Vec<String> = if provenance {
-                    copies
-                        .iter()
-                        .map(|p| format!("from: {}:{}", db.get(p.file).name, p.line))
-                        .collect()
-                } else {
-                    Vec::new()
-                };
-                crate::output::text::write_unit_cached(
-                    &mut out, unit, network, &comments, &mut cache,
-                );
-            }
-            out
-        });
-    std::iter::once("//\n".to_string())
-        .chain(rendered.collect::<Vec<String>>())
-        .collect()
+    let mut out = Vec::new();
+    write_text(merged, db, provenance, &mut out).expect("writing to memory cannot fail");
+    String::from_utf8(out).expect("rendered from UTF-8 text")
 }
 
 /// The merged network as foon's JSON document; `sources` per unit when `provenance` is set.
 pub fn to_json(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    let units = with_sources(merged, db, provenance).map(|(unit, copies)| {
-        (
-            unit,
-            copies
-                .into_iter()
+    let mut out = Vec::new();
+    write_json(merged, db, provenance, &mut out).expect("writing to memory cannot fail");
+    String::from_utf8(out).expect("serde writes UTF-8")
+}
+
+/// Writes [`to_text`] to `out`.
+pub fn write_text(
+    merged: &Merged,
+    db: &SourceDb,
+    provenance: bool,
+    out: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    out.write_all(b"//\n")?;
+    write_in_parts(merged.network.units.len(), out, |units| {
+        let network = &merged.network;
+        let mut text = String::with_capacity(units.len() * 160);
+        let mut cache = crate::output::text::StateCache::default();
+        for i in units {
+            let comments: Vec<String> = copies(merged, db, provenance, i)
+                .map(|(file, line)| format!("from: {file}:{line}"))
+                .collect();
+            let unit = &network.units[i];
+            crate::output::text::write_unit_cached(&mut text, unit, network, &comments, &mut cache);
+        }
+        text
+    })
+}
+
+/// Writes [`to_json`] to `out`: exactly what serde_json's pretty printer makes of the whole
+/// document, one unit record at a time.
+pub fn write_json(
+    merged: &Merged,
+    db: &SourceDb,
+    provenance: bool,
+    out: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    let network = &merged.network;
+    if network.units.is_empty() {
+        let document = json::document_from_units([], network);
+        let text = serde_json::to_string_pretty(&document).expect("plain data serializes");
+        return writeln!(out, "{text}");
+    }
+    out.write_all(b"{\n  \"format\": \"foon-subgraph\",\n  \"version\": 1,\n  \"units\": [\n")?;
+    write_in_parts(network.units.len(), out, |units| {
+        let mut text = String::new();
+        for i in units {
+            let sources = copies(merged, db, provenance, i)
                 .map(|(file, line)| json::SourceRecord {
                     file: file.to_string(),
                     line,
                 })
-                .collect(),
-        )
-    });
-    let document = json::document_from_units(units, &merged.network);
-    serde_json::to_string_pretty(&document).expect("plain data serializes") + "\n"
+                .collect();
+            let record = json::unit_record(&network.units[i], sources, network);
+            let record = serde_json::to_string_pretty(&record).expect("plain data serializes");
+            // An element of the document's `units` list: two levels in.
+            text.push_str(if i == 0 { "    " } else { ",\n    " });
+            text.push_str(&record.replace('\n', "\n    "));
+        }
+        text
+    })?;
+    out.write_all(b"\n  ]\n}\n")
+}
+
+/// The copies of unit `i` as `(file name, line)`, or none when provenance is not wanted.
+fn copies<'a>(
+    merged: &'a Merged,
+    db: &'a SourceDb,
+    provenance: bool,
+    i: usize,
+) -> impl Iterator<Item = (&'a str, u32)> + 'a {
+    let copies = if provenance {
+        merged.sources[i].as_slice()
+    } else {
+        &[]
+    };
+    copies
+        .iter()
+        .map(|p| (db.get(p.file).name.as_str(), p.line))
+}
+
+/// Renders `0..count` in parts of a few thousand, a batch of parts in parallel, and writes each
+/// batch before rendering the next: a merged network can be a million units, and its output is
+/// never whole in memory.
+fn write_in_parts(
+    count: usize,
+    out: &mut dyn std::io::Write,
+    render: impl Fn(std::ops::Range<usize>) -> String + Sync,
+) -> std::io::Result<()> {
+    use rayon::prelude::*;
+    const PART: usize = 4_096;
+    let batch = PART * 4 * rayon::current_num_threads().max(1);
+    for start in (0..count).step_by(batch) {
+        let end = (start + batch).min(count);
+        let parts: Vec<String> = (start..end)
+            .step_by(PART)
+            .collect::<Vec<usize>>()
+            .into_par_iter()
+            .map(|from| render(from..(from + PART).min(end)))
+            .collect();
+        for part in parts {
+            out.write_all(part.as_bytes())?;
+        }
+    }
+    Ok(())
 }

@@ -5,18 +5,23 @@ use std::io::{self, Write};
 use std::path::Path;
 
 pub fn write_atomically(path: &Path, contents: &[u8]) -> io::Result<()> {
-    write_parts_atomically(path, &[contents])
+    write_atomically_with(path, |out| out.write_all(contents))
 }
 
-/// [`write_atomically`] of contents given in parts, written one after another.
-pub fn write_parts_atomically(path: &Path, parts: &[impl AsRef<[u8]>]) -> io::Result<()> {
+/// [`write_atomically`] of what `write` writes (buffered), for output made piece by piece.
+pub fn write_atomically_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> io::Result<()> {
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
     let mut file = tempfile::NamedTempFile::new_in(dir)?;
-    for part in parts {
-        file.write_all(part.as_ref())?;
+    {
+        let mut out = io::BufWriter::with_capacity(1 << 20, file.as_file_mut());
+        write(&mut out)?;
+        out.flush()?;
     }
     file.as_file().sync_all()?;
     if let Ok(metadata) = std::fs::metadata(path) {
