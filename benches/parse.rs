@@ -71,10 +71,10 @@ fn bench(c: &mut Criterion) {
             BatchSize::PerIteration,
         )
     });
-    group.bench_function("Source::new (line index)", |b| {
+    group.bench_function("line index (built on first use)", |b| {
         b.iter_batched(
-            || source.text.clone(),
-            |text| black_box(Source::new("synthetic.txt", text)),
+            || Source::new("synthetic.txt", source.text.clone()),
+            |source| black_box(source.line_starts().len()),
             BatchSize::PerIteration,
         )
     });
