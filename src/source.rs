@@ -58,15 +58,19 @@ pub struct Source {
     pub text: String,
     /// Built on first use: most files of a large merge never need a line number.
     line_starts: std::sync::OnceLock<Vec<usize>>,
+    /// The number of lines, counted once (buffers are sized from it).
+    line_count: usize,
     /// Byte offsets (in `text`) where invalid UTF-8 was replaced.
     pub invalid_utf8: Vec<Span>,
 }
 
 impl Source {
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Source {
+        let text: String = text.into();
         Source {
             name: name.into(),
-            text: text.into(),
+            line_count: 1 + text.bytes().filter(|&b| b == b'\n').count(),
+            text,
             line_starts: std::sync::OnceLock::new(),
             invalid_utf8: Vec::new(),
         }
@@ -109,13 +113,10 @@ impl Source {
         self.line_starts.get_or_init(|| line_starts(&self.text))
     }
 
-    /// The number of lines (as many as [`Source::line_starts`] has), counted without building
-    /// the index: for sizing buffers.
+    /// The number of lines (as many as [`Source::line_starts`] has), without building the
+    /// index: for sizing buffers.
     pub fn line_count(&self) -> usize {
-        match self.line_starts.get() {
-            Some(starts) => starts.len(),
-            None => 1 + self.text.bytes().filter(|&b| b == b'\n').count(),
-        }
+        self.line_count
     }
 
     /// 0-based line index of a byte offset.

@@ -190,16 +190,17 @@ pub fn check_text(
 fn not_foon_text(parsed: &syntax::Parsed, source: &Source, file: FileId) -> Option<Diagnostic> {
     use crate::syntax::ast::LineKind;
     let lines = &parsed.file.lines;
+    // A FOON line is nearly always among the first: decided before looking for unknown lines.
     let foon = lines.iter().any(|l| {
         matches!(
             l.kind,
             LineKind::Object(_) | LineKind::State(_) | LineKind::Motion(_) | LineKind::Separator
         )
     });
-    let first_unknown = lines.iter().find(|l| matches!(l.kind, LineKind::Unknown))?;
     if foon {
         return None;
     }
+    let first_unknown = lines.iter().find(|l| matches!(l.kind, LineKind::Unknown))?;
     let unknown = lines
         .iter()
         .filter(|l| matches!(l.kind, LineKind::Unknown))
