@@ -1,6 +1,14 @@
+//! What each phase of merge's per-file work costs on one file: parsing, lowering, each rule
+//! family, the vocabulary count and freeing the syntax tree, best of 25 runs each:
+//! `cargo run --release --example phase_costs -- FILE`.
+
+/// The allocator of the `foon` binary, so the numbers are the binary's.
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use std::time::{Duration, Instant};
+
+/// The shortest of `runs` timed calls of `f`.
 fn best(runs: usize, mut f: impl FnMut()) -> Duration {
     let mut b = Duration::MAX;
     for _ in 0..runs {
