@@ -422,7 +422,13 @@ fn merge(
     if files.is_empty() {
         return Err(format!("no .txt or .json files in {}", join(paths)).into());
     }
-    let bar = progress_bar(files.len() as u64, "reading");
+    // Many files, or few large ones (100 files of 1M units take seconds): worth a bar.
+    let bytes: u64 = files
+        .iter()
+        .filter_map(|f| std::fs::metadata(f).ok())
+        .map(|m| m.len())
+        .sum();
+    let bar = progress_bar(files.len() as u64, bytes, "reading");
     let mut db = workspace::read_files(&files, &|| bar.inc(1))?;
     let mut options = MergeOptions {
         level: Level::from_number(level).expect("clap checks the range"),
@@ -882,9 +888,11 @@ fn slug(label: &str) -> String {
         .collect()
 }
 
-/// A progress bar on stderr, shown only on a terminal and for long inputs.
-fn progress_bar(len: u64, message: &'static str) -> indicatif::ProgressBar {
-    if len < 200 || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+/// A bar of `len` files on stderr, shown only on a terminal and for a run that takes more than
+/// a moment: 200 files or more, or 32 MB of input.
+fn progress_bar(len: u64, bytes: u64, message: &'static str) -> indicatif::ProgressBar {
+    let large = len >= 200 || bytes >= 32 << 20;
+    if !large || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
         return indicatif::ProgressBar::hidden();
     }
     let bar = indicatif::ProgressBar::new(len).with_message(message);
