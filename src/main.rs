@@ -943,7 +943,15 @@ fn convert(path: &Path, to: ConvertTo, output: Option<&Path>, color: ColorChoice
 
 /// Writes `text` to `path` atomically (temporary file, then rename); an error names the path.
 fn write_file(path: &Path, text: &str) -> Result<(), InputError> {
-    atomic::write_atomically(path, text.as_bytes()).map_err(|error| InputError {
+    write_file_with(path, |out| out.write_all(text.as_bytes()))
+}
+
+/// [`write_file`] of what `write` writes.
+fn write_file_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<(), InputError> {
+    atomic::write_atomically_with(path, write).map_err(|error| InputError {
         path: path.to_path_buf(),
         error,
     })
@@ -955,10 +963,7 @@ fn emit_with(
     write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
 ) -> Result<(), InputError> {
     match output {
-        Some(path) => atomic::write_atomically_with(path, write).map_err(|error| InputError {
-            path: path.to_path_buf(),
-            error,
-        }),
+        Some(path) => write_file_with(path, write),
         None => {
             let mut out = std::io::BufWriter::new(std::io::stdout().lock());
             // A closed pipe (`foon merge | head`) just ends the output.
@@ -970,13 +975,7 @@ fn emit_with(
 
 /// Writes `text` to `output`, or to stdout when there is none.
 fn emit(output: Option<&Path>, text: &str) -> Result<(), InputError> {
-    match output {
-        Some(path) => write_file(path, text),
-        None => {
-            print!("{text}");
-            Ok(())
-        }
-    }
+    emit_with(output, |out| out.write_all(text.as_bytes()))
 }
 
 fn join(paths: &[PathBuf]) -> String {

@@ -5,6 +5,7 @@
 
 use super::Level;
 use crate::diagnostic::Diagnostic;
+use crate::model::hash32::{self, spread};
 use crate::model::{FunctionalUnit, Network, Object, ObjectId, Relation, State};
 use hashbrown::HashTable;
 use hashbrown::hash_table::Entry;
@@ -26,13 +27,7 @@ pub(super) struct Deduplicator {
 }
 
 fn hash_words(words: &[u32]) -> u32 {
-    let h = rustc_hash::FxBuildHasher.hash_one(words);
-    (h ^ (h >> 32)) as u32
-}
-
-/// A 32-bit hash spread over the 64 bits the table takes its bucket and tag from.
-fn spread(hash: u32) -> u64 {
-    u64::from(hash) | (u64::from(hash) << 32)
+    hash32::fold(rustc_hash::FxBuildHasher.hash_one(words))
 }
 
 impl Deduplicator {

@@ -70,18 +70,9 @@ impl Network {
 }
 
 impl Network {
-    /// Moves the units of `other` into this network, re-interning its symbols and objects.
-    /// Returns where they landed in `self.units`. Linear in the size of `other`: each distinct
-    /// symbol and object of `other` is looked up once.
-    pub fn absorb(&mut self, other: Network) -> std::ops::Range<usize> {
-        let start = self.units.len();
-        let units = self.absorb_objects(other);
-        self.units.extend(units);
-        start..self.units.len()
-    }
-
     /// Re-interns the symbols and objects of `other` in this network and returns its units with
     /// their ids translated, for the caller to keep or drop (merge drops copies as it goes).
+    /// Linear in the size of `other`: each distinct symbol and object of it is looked up once.
     pub fn absorb_objects(&mut self, other: Network) -> Vec<FunctionalUnit> {
         use super::object::{ObjectId, Relation};
         let symbols: Vec<super::Symbol> = (0..other.symbols.len())

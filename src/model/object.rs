@@ -1,6 +1,7 @@
 //! Objects and states, hash-consed: two objects with the same label and the same set of states
 //! get the same [`ObjectId`], whatever order their states were written in.
 
+use super::hash32::{self, spread};
 use super::interner::{Interner, Symbol};
 
 /// What a state relates its object to.
@@ -87,19 +88,13 @@ impl std::fmt::Debug for ObjectTable {
     }
 }
 
-/// A 32-bit hash of an object, spread over 64 bits for the table (which takes its bucket from
-/// the low bits and its tag from the high ones).
+/// A 32-bit hash of an object (see [`hash32`]).
 fn hash_parts(label: Symbol, states: &[State]) -> u32 {
     use std::hash::{BuildHasher, Hash, Hasher};
     let mut hasher = rustc_hash::FxBuildHasher.build_hasher();
     label.hash(&mut hasher);
     states.hash(&mut hasher);
-    let h = hasher.finish();
-    (h ^ (h >> 32)) as u32
-}
-
-fn spread(hash: u32) -> u64 {
-    u64::from(hash) | (u64::from(hash) << 32)
+    hash32::fold(hasher.finish())
 }
 
 impl ObjectTable {

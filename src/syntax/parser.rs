@@ -104,20 +104,7 @@ impl<'a> Parser<'a> {
             let content = Span::new(line_start, content_end);
             let newline = Span::new(content_end, next);
             let line = match self.plain_fields(content) {
-                Some(fields) => {
-                    // The fields are in place at the end of `self.fields`; the line's kind is
-                    // read from them there (lent out, as `kind` does not touch the list).
-                    let all = std::mem::take(&mut self.fields);
-                    let kind = self.kind(&all[fields.start as usize..]);
-                    self.fields = all;
-                    Line {
-                        span: content,
-                        newline,
-                        separator: Separator::Tabs,
-                        fields,
-                        kind,
-                    }
-                }
+                Some(fields) => self.fields_line(content, newline, Separator::Tabs, fields),
                 None => {
                     tokens.clear();
                     let mut lexer = LineToken::lexer(&text[line_start..content_end]);
@@ -229,19 +216,23 @@ impl<'a> Parser<'a> {
                 .add_note("FOON separates fields with one TAB; runs of spaces are read as separators here")
                 .set_help("replace each run of spaces between fields with a single TAB");
         }
-        self.fields_line(span, newline, separator, &fields)
+        let fields = self.push_fields(&fields);
+        self.fields_line(span, newline, separator, fields)
     }
 
-    /// A line of fields (not blank, not a comment).
+    /// A line of fields (not blank, not a comment), its fields already at the end of
+    /// `self.fields`: the kind is read from them there (the list is lent out, as `kind` does
+    /// not touch it).
     fn fields_line(
         &mut self,
         span: Span,
         newline: Span,
         separator: Separator,
-        fields: &[Field],
+        fields: FieldRange,
     ) -> Line {
-        let kind = self.kind(fields);
-        let fields = self.push_fields(fields);
+        let all = std::mem::take(&mut self.fields);
+        let kind = self.kind(&all[fields.start as usize..fields.end as usize]);
+        self.fields = all;
         Line {
             span,
             newline,
