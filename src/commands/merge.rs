@@ -103,11 +103,32 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
     }
     bar.set_position(0);
     bar.set_message("merging");
+    let provenance = args.provenance;
+    let write_options = WriteOptions { force: args.force };
+    // The network is written while the label-variant check runs on another thread.
+    let write = |merged: &crate::merge::Merged| {
+        bar.finish_and_clear();
+        if merged.stats.files == 0 {
+            return Ok(());
+        }
+        super::emit_with(
+            console,
+            args.output.as_deref(),
+            write_options,
+            |out| match args.format {
+                Dialect::Txt => crate::merge::write_text(merged, &db, provenance, out),
+                Dialect::Json => crate::merge::write_json(merged, &db, provenance, out),
+            },
+        )
+    };
     let result =
-        crate::merge::merge_with_progress(&db, &options, &mut |n| bar.set_position(n as u64));
+        crate::merge::merge_while(&db, &options, &mut |n| bar.set_position(n as u64), write);
     bar.finish_and_clear();
     let merged = match result {
-        Ok(merged) => merged,
+        Ok((merged, written)) => {
+            written?;
+            merged
+        }
         Err(refused) => {
             console.diagnostics(&db, &refused.diagnostics)?;
             errln!(
@@ -126,17 +147,6 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
         )
         .into());
     }
-    let provenance = args.provenance;
-    let write_options = WriteOptions { force: args.force };
-    super::emit_with(
-        console,
-        args.output.as_deref(),
-        write_options,
-        |out| match args.format {
-            Dialect::Txt => crate::merge::write_text(&merged, &db, provenance, out),
-            Dialect::Json => crate::merge::write_json(&merged, &db, provenance, out),
-        },
-    )?;
     let own_findings: Vec<&Diagnostic> = merged
         .diagnostics
         .iter()

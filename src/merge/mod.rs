@@ -76,12 +76,89 @@ pub struct MergeStats {
     pub dropped: usize,
 }
 
+/// For each unit of a merged network, where its copies were read, first one first: one flat
+/// list (a million units would otherwise be a million small lists).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Sources {
+    /// Where each unit's copies start in `copies`, and one past the last unit's.
+    starts: Vec<usize>,
+    copies: Vec<Provenance>,
+}
+
+impl Sources {
+    /// The copies of unit `unit`, first one first.
+    pub fn get(&self, unit: usize) -> &[Provenance] {
+        &self.copies[self.starts[unit]..self.starts[unit + 1]]
+    }
+
+    /// The number of units.
+    pub fn len(&self) -> usize {
+        self.starts.len().saturating_sub(1)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Each unit's copies, in unit order.
+    pub fn iter(&self) -> impl ExactSizeIterator<Item = &[Provenance]> + '_ {
+        (0..self.len()).map(|unit| self.get(unit))
+    }
+
+    /// The lists of `first` (each unit's first copy) and `more` (later copies, `(unit, copy)`
+    /// in the order they were read), in one pass over each (a counting sort).
+    fn gather(first: Vec<Provenance>, more: Vec<(u32, Provenance)>) -> Sources {
+        let mut starts = vec![0usize; first.len() + 1];
+        for &(unit, _) in &more {
+            starts[unit as usize + 1] += 1;
+        }
+        for unit in 0..first.len() {
+            starts[unit + 1] += starts[unit] + 1;
+        }
+        let mut copies = vec![
+            Provenance {
+                file: FileId(0),
+                line: 0
+            };
+            first.len() + more.len()
+        ];
+        // The next free place of each unit's list.
+        let mut next: Vec<usize> = starts[..first.len()].to_vec();
+        for (unit, copy) in first.into_iter().enumerate() {
+            copies[next[unit]] = copy;
+            next[unit] += 1;
+        }
+        for (unit, copy) in more {
+            copies[next[unit as usize]] = copy;
+            next[unit as usize] += 1;
+        }
+        Sources { starts, copies }
+    }
+}
+
+impl std::ops::Index<usize> for Sources {
+    type Output = [Provenance];
+
+    fn index(&self, unit: usize) -> &[Provenance] {
+        self.get(unit)
+    }
+}
+
+impl<'a> IntoIterator for &'a Sources {
+    type Item = &'a [Provenance];
+    type IntoIter = Box<dyn ExactSizeIterator<Item = &'a [Provenance]> + 'a>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        Box::new(self.iter())
+    }
+}
+
 /// A merged network: the distinct units in first-seen order, each with every copy's origin.
 #[derive(Debug, Clone)]
 pub struct Merged {
     pub network: Network,
     /// For each unit of `network.units`, the copies merged into it, first one first.
-    pub sources: Vec<Vec<Provenance>>,
+    pub sources: Sources,
     pub stats: MergeStats,
     /// Units dropped with `skip_invalid`.
     pub dropped: Vec<Provenance>,
@@ -108,6 +185,20 @@ pub fn merge_with_progress(
     options: &MergeOptions,
     progress: &mut dyn FnMut(usize),
 ) -> Result<Merged, MergeRefused> {
+    merge_while(db, options, progress, |_| ()).map(|(merged, ())| merged)
+}
+
+/// [`merge_with_progress`], calling `meanwhile` (on the calling thread) with the merged network
+/// while the label-variant check (F961) over the whole input runs on another thread: a command
+/// writes the network in that time. `meanwhile` sees every diagnostic but the label variants,
+/// unsorted; the returned [`Merged`] has them all, sorted as [`merge`] sorts them. A refused
+/// merge calls nothing and skips the check (it keeps only errors, and F961 is a warning).
+pub fn merge_while<R>(
+    db: &SourceDb,
+    options: &MergeOptions,
+    progress: &mut dyn FnMut(usize),
+    meanwhile: impl FnOnce(&Merged) -> R,
+) -> Result<(Merged, R), MergeRefused> {
     // Files, and the parts of large files, are read, linted and lowered in parallel, each into a
     // network of its own; they are then absorbed into one network in order, so the result does
     // not depend on threads. A few pieces per thread at a time, so that only a few pieces' own
@@ -136,6 +227,7 @@ pub fn merge_with_progress(
     // copied as it grows (untouched room costs no memory).
     let lines: usize = db.iter().map(|(_, s)| s.line_count()).sum();
     state.reader.units.reserve(lines / 12);
+    state.first.reserve(lines / 12);
     let mut absorbed = 0;
     crate::pipeline::map_in_order(
         &pieces,
@@ -158,7 +250,8 @@ pub fn merge_with_progress(
     );
     let Absorbed {
         reader,
-        sources,
+        first,
+        more,
         mut diagnostics,
         id_uses,
         vocabulary,
@@ -169,18 +262,16 @@ pub fn merge_with_progress(
         ..
     } = state;
     lint::ids::check_run(&id_uses, &mut diagnostics);
-    vocabulary.check(&mut diagnostics);
     if refused {
         diagnostics.retain(|d| d.severity == Severity::Error);
         diagnostics.sort_by_key(|d| (d.file, d.span.start, d.code()));
         return Err(MergeRefused { diagnostics });
     }
     diagnostics.retain(|d| d.severity != Severity::Error || options.skip_invalid);
-    diagnostics.sort_by_key(|d| (d.file, d.span.start, d.code()));
     let distinct = reader.units.len();
-    Ok(Merged {
+    let mut merged = Merged {
         network: reader,
-        sources,
+        sources: Sources::gather(first, more),
         stats: MergeStats {
             files: db.len() - skipped.len(),
             units_read,
@@ -191,15 +282,37 @@ pub fn merge_with_progress(
         dropped,
         skipped,
         diagnostics,
-    })
+    };
+    let (variants, result) = std::thread::scope(|scope| {
+        let check = scope.spawn(move || {
+            let mut found = Vec::new();
+            vocabulary.check(&mut found);
+            found
+        });
+        let result = meanwhile(&merged);
+        // A panic in the check is a bug: passed on as it is.
+        let found = check
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        (found, result)
+    });
+    // A stable sort: the order of one sort of all the findings (the key's code tells an F961
+    // from every other finding, and the F961s keep their order).
+    merged.diagnostics.extend(variants);
+    merged
+        .diagnostics
+        .sort_by_key(|d| (d.file, d.span.start, d.code()));
+    Ok((merged, result))
 }
 
 /// What merge has gathered from the files absorbed so far.
 struct Absorbed {
     /// The distinct units so far, in first-seen order.
     reader: Network,
-    /// For each unit of `reader`, where its copies were read.
-    sources: Vec<Vec<Provenance>>,
+    /// For each unit of `reader`, where its first copy was read.
+    first: Vec<Provenance>,
+    /// The later copies of kept units: `(unit, where)`, in the order they were read.
+    more: Vec<(u32, Provenance)>,
     dedup: Deduplicator,
     /// The file-wide rules of the file being absorbed, fed its parts.
     file_checks: lint::FileChecks,
@@ -216,7 +329,8 @@ impl Absorbed {
     fn new(level: Level) -> Absorbed {
         Absorbed {
             reader: Network::default(),
-            sources: Vec::new(),
+            first: Vec::new(),
+            more: Vec::new(),
             dedup: Deduplicator::new(level),
             file_checks: lint::FileChecks::default(),
             diagnostics: Vec::new(),
@@ -289,11 +403,11 @@ impl Absorbed {
                 Some(slot) => {
                     let kept = &self.reader.units[slot];
                     report_conflicts(kept, &unit, &self.reader, &mut self.diagnostics);
-                    self.sources[slot].push(provenance);
+                    self.more.push((slot as u32, provenance));
                 }
                 None => {
                     self.reader.units.push(unit);
-                    self.sources.push(vec![provenance]);
+                    self.first.push(provenance);
                 }
             }
         }
@@ -501,7 +615,7 @@ fn copies<'a>(
     i: usize,
 ) -> impl Iterator<Item = (&'a str, u32)> + 'a {
     let copies = if provenance {
-        merged.sources[i].as_slice()
+        merged.sources.get(i)
     } else {
         &[]
     };
@@ -511,8 +625,8 @@ fn copies<'a>(
 }
 
 /// Renders `0..count` in parts of a few thousand, a batch of parts in parallel, and writes each
-/// batch before rendering the next: a merged network can be a million units, and its output is
-/// never whole in memory.
+/// batch while the next is rendered: a merged network can be a million units, and its output is
+/// never whole in memory (two batches at most). A failed write stops the rendering.
 fn write_in_parts(
     count: usize,
     out: &mut dyn std::io::Write,
@@ -521,17 +635,32 @@ fn write_in_parts(
     use rayon::prelude::*;
     const PART: usize = 4_096;
     let batch = PART * 4 * rayon::current_num_threads().max(1);
-    for start in (0..count).step_by(batch) {
+    let render = &render;
+    let render_batch = move |start: usize| -> Vec<String> {
         let end = (start + batch).min(count);
-        let parts: Vec<String> = (start..end)
+        (start..end)
             .step_by(PART)
             .collect::<Vec<usize>>()
             .into_par_iter()
             .map(|from| render(from..(from + PART).min(end)))
-            .collect();
-        for part in parts {
-            out.write_all(part.as_bytes())?;
-        }
+            .collect()
+    };
+    let mut ready: Vec<String> = Vec::new();
+    let starts = (0..count).step_by(batch).map(Some).chain([None]);
+    for start in starts {
+        let (next, written) = std::thread::scope(|scope| {
+            let next = scope.spawn(move || start.map_or_else(Vec::new, render_batch));
+            let written = ready
+                .iter()
+                .try_for_each(|part| out.write_all(part.as_bytes()));
+            // A panic while rendering is a bug: passed on as it is.
+            let next = next
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (next, written)
+        });
+        written?;
+        ready = next;
     }
     Ok(())
 }

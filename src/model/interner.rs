@@ -1,15 +1,41 @@
 //! String interning: every label, state name and motion is stored once and compared as a number.
+//!
+//! The strings live one after another in one buffer (no allocation per string), and the table
+//! keeps 32 bits of each string's hash beside its symbol: growing the table does not hash the
+//! strings again, and [`Interner::absorb`] (merge joining the symbols of many networks into
+//! one) looks each string up by the hash its own interner already computed.
 
-use rustc_hash::FxHashMap;
+use super::hash32::{self, spread};
+use hashbrown::HashTable;
+use std::hash::BuildHasher;
 
 /// An interned string. Order is interning order, not alphabetical.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Symbol(pub u32);
 
-#[derive(Debug, Default, Clone)]
+#[derive(Default, Clone)]
 pub struct Interner {
-    map: FxHashMap<Box<str>, Symbol>,
-    strings: Vec<Box<str>>,
+    /// Each symbol with 32 bits of its string's hash.
+    table: HashTable<(Symbol, u32)>,
+    /// The strings, one after another.
+    text: String,
+    /// Where each symbol's string ends in `text` (it starts where the previous one ends).
+    ends: Vec<usize>,
+    /// Each symbol's hash, in symbol order (for [`Interner::absorb`]).
+    hashes: Vec<u32>,
+}
+
+impl std::fmt::Debug for Interner {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list()
+            .entries((0..self.len()).map(|i| self.resolve(Symbol(i as u32))))
+            .finish()
+    }
+}
+
+/// A 32-bit hash of a string (see [`hash32`]).
+fn hash_text(text: &str) -> u32 {
+    hash32::fold(rustc_hash::FxBuildHasher.hash_one(text))
 }
 
 impl Interner {
@@ -18,34 +44,110 @@ impl Interner {
     }
 
     pub fn reserve(&mut self, additional: usize) {
-        self.map.reserve(additional);
-        self.strings.reserve(additional);
+        self.table.reserve(additional, |&(_, h)| spread(h));
+        self.ends.reserve(additional);
+        self.hashes.reserve(additional);
     }
 
     pub fn intern(&mut self, text: &str) -> Symbol {
-        if let Some(&symbol) = self.map.get(text) {
-            return symbol;
+        self.intern_hashed(text, hash_text(text))
+    }
+
+    /// [`Interner::intern`] with the string's hash already computed.
+    fn intern_hashed(&mut self, text: &str, hash: u32) -> Symbol {
+        let (table, strings, ends) = (&mut self.table, &self.text, &self.ends);
+        let entry = table.entry(
+            spread(hash),
+            |&(symbol, h)| h == hash && slice(strings, ends, symbol) == text,
+            |&(_, h)| spread(h),
+        );
+        match entry {
+            hashbrown::hash_table::Entry::Occupied(found) => found.get().0,
+            hashbrown::hash_table::Entry::Vacant(place) => {
+                let symbol = Symbol(self.ends.len() as u32);
+                place.insert((symbol, hash));
+                self.text.push_str(text);
+                self.ends.push(self.text.len());
+                self.hashes.push(hash);
+                symbol
+            }
         }
-        let symbol = Symbol(self.strings.len() as u32);
-        self.strings.push(text.into());
-        self.map.insert(text.into(), symbol);
-        symbol
+    }
+
+    /// Interns every string of `other` and returns their symbols here, indexed by their symbols
+    /// there. Linear in `other`; no string is hashed again.
+    pub fn absorb(&mut self, other: &Interner) -> Vec<Symbol> {
+        (0..other.len())
+            .map(|i| {
+                let symbol = Symbol(i as u32);
+                self.intern_hashed(other.resolve(symbol), other.hashes[i])
+            })
+            .collect()
     }
 
     /// The symbol of a string already interned.
     pub fn get(&self, text: &str) -> Option<Symbol> {
-        self.map.get(text).copied()
+        let hash = hash_text(text);
+        self.table
+            .find(spread(hash), |&(symbol, h)| {
+                h == hash && slice(&self.text, &self.ends, symbol) == text
+            })
+            .map(|&(symbol, _)| symbol)
     }
 
     pub fn resolve(&self, symbol: Symbol) -> &str {
-        &self.strings[symbol.0 as usize]
+        slice(&self.text, &self.ends, symbol)
     }
 
     pub fn len(&self) -> usize {
-        self.strings.len()
+        self.ends.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.strings.is_empty()
+        self.ends.is_empty()
+    }
+}
+
+/// The string of `symbol`. Panics on a symbol of another interner beyond this one's end, as
+/// indexing a list of strings would.
+fn slice<'a>(text: &'a str, ends: &[usize], symbol: Symbol) -> &'a str {
+    let i = symbol.0 as usize;
+    let start = if i == 0 { 0 } else { ends[i - 1] };
+    &text[start..ends[i]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interns_each_string_once() {
+        let mut symbols = Interner::new();
+        let a = symbols.intern("egg");
+        let b = symbols.intern("");
+        let c = symbols.intern("eggs");
+        assert_eq!(symbols.intern("egg"), a);
+        assert_eq!(symbols.intern(""), b);
+        assert_eq!(symbols.len(), 3);
+        assert_eq!([a, b, c].map(|s| symbols.resolve(s)), ["egg", "", "eggs"]);
+        assert_eq!(symbols.get("eggs"), Some(c));
+        assert_eq!(symbols.get("egg "), None);
+    }
+
+    #[test]
+    fn absorbs_another_interner() {
+        let mut mine = Interner::new();
+        mine.intern("bowl");
+        let mut other = Interner::new();
+        let words = ["salt", "bowl", "", "pepper"];
+        for word in words {
+            other.intern(word);
+        }
+        let map = mine.absorb(&other);
+        for (i, word) in words.iter().enumerate() {
+            assert_eq!(mine.resolve(map[i]), *word);
+        }
+        assert_eq!(map[1], Symbol(0));
+        assert_eq!(mine.len(), 4);
     }
 }

@@ -75,20 +75,17 @@ impl Network {
     /// Linear in the size of `other`: each distinct symbol and object of it is looked up once.
     pub fn absorb_objects(&mut self, other: Network) -> Vec<FunctionalUnit> {
         use super::object::{ObjectId, Relation};
-        let symbols: Vec<super::Symbol> = (0..other.symbols.len())
-            .map(|i| {
-                self.symbols
-                    .intern(other.symbols.resolve(super::Symbol(i as u32)))
-            })
-            .collect();
+        let symbols = self.symbols.absorb(&other.symbols);
         let map = |s: super::Symbol| symbols[s.0 as usize];
         let objects: Vec<ObjectId> = other
             .objects
             .into_objects()
             .into_iter()
             .map(|object| {
-                let mut states = object.states.into_vec();
-                for state in &mut states {
+                // The map is one to one, so states and items stay distinct: sorted again in
+                // place, and the states' box is kept when the object is new here.
+                let mut states = object.states;
+                for state in states.iter_mut() {
                     state.name = map(state.name);
                     match &mut state.relation {
                         Relation::None => {}
@@ -101,7 +98,8 @@ impl Network {
                         }
                     }
                 }
-                self.objects.intern_parts(map(object.label), &mut states)
+                states.sort_unstable();
+                self.objects.intern_sorted(map(object.label), states)
             })
             .collect();
         let mut units = other.units;

@@ -131,6 +131,21 @@ impl ObjectTable {
         )
     }
 
+    /// Interns the object of `label` and `states`, which are sorted and without repeats;
+    /// `states` becomes the object's when it is new.
+    pub fn intern_sorted(&mut self, label: Symbol, states: Box<[State]>) -> ObjectId {
+        debug_assert!(states.windows(2).all(|w| w[0] < w[1]));
+        let hash = hash_parts(label, &states);
+        let objects = &self.objects;
+        if let Some(&(id, _)) = self.table.find(spread(hash), |&(id, h)| {
+            let o = &objects[id.0 as usize];
+            h == hash && o.label == label && o.states == states
+        }) {
+            return id;
+        }
+        self.insert(hash, Object { label, states })
+    }
+
     fn insert(&mut self, hash: u32, object: Object) -> ObjectId {
         let id = ObjectId(self.objects.len() as u32);
         self.objects.push(object);
