@@ -57,7 +57,8 @@ pub struct Source {
     pub name: String,
     pub text: String,
     /// Built on first use: most files of a large merge never need a line number.
-    line_starts: std::sync::OnceLock<Vec<usize>>,
+    /// 32-bit offsets, as spans are: half the memory of a large file's index.
+    line_starts: std::sync::OnceLock<Vec<u32>>,
     /// The number of lines, counted once (buffers are sized from it).
     line_count: usize,
     /// Byte offsets (in `text`) where invalid UTF-8 was replaced.
@@ -69,7 +70,7 @@ impl Source {
         let text: String = text.into();
         Source {
             name: name.into(),
-            line_count: 1 + text.bytes().filter(|&b| b == b'\n').count(),
+            line_count: 1 + memchr::memchr_iter(b'\n', text.as_bytes()).count(),
             text,
             line_starts: std::sync::OnceLock::new(),
             invalid_utf8: Vec::new(),
@@ -109,7 +110,8 @@ impl Source {
         source
     }
 
-    pub fn line_starts(&self) -> &[usize] {
+    /// The byte offset of each line's start, as 32 bits (spans are 32-bit too).
+    pub fn line_starts(&self) -> &[u32] {
         self.line_starts.get_or_init(|| line_starts(&self.text))
     }
 
@@ -121,6 +123,7 @@ impl Source {
 
     /// 0-based line index of a byte offset.
     pub fn line_index(&self, offset: usize) -> usize {
+        let offset = u32::try_from(offset).unwrap_or(u32::MAX);
         match self.line_starts().binary_search(&offset) {
             Ok(line) => line,
             Err(next) => next - 1,
@@ -131,7 +134,7 @@ impl Source {
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());
         let line = self.line_index(offset);
-        let start = self.line_starts()[line];
+        let start = self.line_starts()[line] as usize;
         let column = self
             .text
             .get(start..offset)
@@ -144,6 +147,7 @@ impl Source {
         let Some(&start) = self.line_starts().get(line.saturating_sub(1)) else {
             return self.text.len();
         };
+        let start = start as usize;
         let rest = &self.text[start..];
         let end_of_line = rest.find('\n').unwrap_or(rest.len());
         rest[..end_of_line]
@@ -157,9 +161,9 @@ impl Source {
     }
 }
 
-fn line_starts(text: &str) -> Vec<usize> {
+fn line_starts(text: &str) -> Vec<u32> {
     std::iter::once(0)
-        .chain(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| i + 1))
+        .chain(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| (i + 1) as u32))
         .collect()
 }
 
@@ -251,11 +255,10 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceDb {
                 .ok_or(codespan_reporting::files::Error::LineTooLarge {
                     given: line_index,
                     max: starts.len() - 1,
-                })?;
+                })? as usize;
         let end = starts
             .get(line_index + 1)
-            .copied()
-            .unwrap_or(source.text.len());
+            .map_or(source.text.len(), |&end| end as usize);
         Ok(start..end)
     }
 }

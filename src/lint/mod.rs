@@ -72,8 +72,10 @@ pub fn whole_lines(source: &Source, span: Span) -> Span {
     let starts = source.line_starts();
     let first = source.line_index(span.start as usize);
     let last = source.line_index((span.end as usize).max(span.start as usize + 1) - 1);
-    let end = starts.get(last + 1).copied().unwrap_or(source.text.len());
-    Span::new(starts[first], end)
+    let end = starts
+        .get(last + 1)
+        .map_or(source.text.len(), |&end| end as usize);
+    Span::new(starts[first] as usize, end)
 }
 
 /// Everything lint found in one run.

@@ -259,8 +259,11 @@ pub fn merge_while<R>(
         dropped,
         refused,
         skipped,
-        ..
+        dedup,
+        file_checks,
     } = state;
+    // Not needed any more: freed before the output is written.
+    drop((dedup, file_checks));
     lint::ids::check_run(&id_uses, &mut diagnostics);
     if refused {
         diagnostics.retain(|d| d.severity == Severity::Error);

@@ -208,8 +208,8 @@ fn excerpts(db: &SourceDb, places: &[Place]) -> (Excerpts, Vec<(usize, Range<usi
                 continue;
             };
             let starts = source.line_starts();
-            let line_start = starts[line];
-            let mut line_end = starts.get(line + 1).copied().unwrap_or(text.len());
+            let line_start = starts[line] as usize;
+            let mut line_end = starts.get(line + 1).map_or(text.len(), |&end| end as usize);
             while line_end > line_start && matches!(text.as_bytes()[line_end - 1], b'\n' | b'\r') {
                 line_end -= 1;
             }
