@@ -6,6 +6,8 @@ use crate::rule::declare_rule;
 use crate::source::{FileId, Source, Span};
 use rustc_hash::FxHashMap;
 
+pub mod nearest;
+
 /// One `motion⇥rate` line.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RateEntry {
@@ -22,9 +24,8 @@ pub struct RateTable {
     pub file: FileId,
     pub entries: Vec<RateEntry>,
     index: FxHashMap<String, usize>,
-    /// The entries by the length of their motion in characters, for "did you mean": a motion
-    /// within distance d of a name is at most d characters longer or shorter.
-    by_length: std::collections::BTreeMap<usize, Vec<u32>>,
+    /// The entries' motions sorted for "did you mean", built on the first question.
+    nearest: std::sync::Arc<std::sync::OnceLock<nearest::NearestNames>>,
     /// Suggestions already made, per name asked: a large network asks for the same unknown
     /// motion on every line that uses it.
     suggested: std::sync::Arc<std::sync::Mutex<FxHashMap<String, Option<u32>>>>,
@@ -46,9 +47,9 @@ impl RateTable {
 
     /// The listed motion closest to `motion` (for "did you mean"), if it is close: within an
     /// optimal-string-alignment distance (a swap of two neighbours is one slip, as an insertion,
-    /// deletion or substitution is) of a third of its length (at least 1), the first name in order of
-    /// distance then name. Only entries of a length within that distance are compared, and a
-    /// name is looked up once per table.
+    /// deletion or substitution is) of a third of its length (at least 1), the first name in
+    /// order of distance then name. The names are searched through a sorted index built on the
+    /// first question ([`nearest`]), and a name is looked up once per table.
     pub fn suggest(&self, motion: &str) -> Option<&str> {
         let cached = self
             .suggested
@@ -69,20 +70,11 @@ impl RateTable {
     }
 
     fn closest(&self, motion: &str) -> Option<u32> {
-        let length = motion.chars().count();
-        let limit = (length / 3).max(1);
-        let lengths = length.saturating_sub(limit)..=(length + limit);
-        let (best, distance) = self
-            .by_length
-            .range(lengths)
-            .flat_map(|(_, entries)| entries)
-            .map(|&i| {
-                let name = self.entries[i as usize].motion.as_str();
-                (i, name, strsim::osa_distance(name, motion))
-            })
-            .min_by_key(|&(_, name, d)| (d, name))
-            .map(|(i, _, d)| (i, d))?;
-        (distance <= limit).then_some(best)
+        let limit = (motion.chars().count() / 3).max(1);
+        let name = |i: u32| self.entries[i as usize].motion.as_str();
+        self.nearest
+            .get_or_init(|| nearest::NearestNames::new(self.entries.len(), name))
+            .nearest(name, motion, limit)
     }
 }
 
@@ -208,10 +200,6 @@ pub fn parse_rates(source: &Source, file: FileId) -> (RateTable, Vec<Diagnostic>
             name_span,
             line_span,
         });
-    }
-    for (i, entry) in table.entries.iter().enumerate() {
-        let length = entry.motion.chars().count();
-        table.by_length.entry(length).or_default().push(i as u32);
     }
     if !repeats.is_empty() {
         report_repeats(&table, &repeats, &mut diagnostics);
