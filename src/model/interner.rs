@@ -13,16 +13,28 @@ use std::hash::BuildHasher;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Symbol(pub u32);
 
-#[derive(Default, Clone)]
+#[derive(Clone)]
 pub struct Interner {
     /// Each symbol with 32 bits of its string's hash.
     table: HashTable<(Symbol, u32)>,
     /// The strings, one after another.
     text: String,
-    /// Where each symbol's string ends in `text` (it starts where the previous one ends).
-    ends: Vec<usize>,
+    /// Where each symbol's string starts in `text`, and one past the last string: symbol `i`
+    /// is `text[bounds[i]..bounds[i + 1]]`.
+    bounds: Vec<usize>,
     /// Each symbol's hash, in symbol order (for [`Interner::absorb`]).
     hashes: Vec<u32>,
+}
+
+impl Default for Interner {
+    fn default() -> Interner {
+        Interner {
+            table: HashTable::new(),
+            text: String::new(),
+            bounds: vec![0],
+            hashes: Vec::new(),
+        }
+    }
 }
 
 impl std::fmt::Debug for Interner {
@@ -45,7 +57,7 @@ impl Interner {
 
     pub fn reserve(&mut self, additional: usize) {
         self.table.reserve(additional, |&(_, h)| spread(h));
-        self.ends.reserve(additional);
+        self.bounds.reserve(additional);
         self.hashes.reserve(additional);
     }
 
@@ -55,19 +67,19 @@ impl Interner {
 
     /// [`Interner::intern`] with the string's hash already computed.
     fn intern_hashed(&mut self, text: &str, hash: u32) -> Symbol {
-        let (table, strings, ends) = (&mut self.table, &self.text, &self.ends);
+        let (table, strings, bounds) = (&mut self.table, &self.text, &self.bounds);
         let entry = table.entry(
             spread(hash),
-            |&(symbol, h)| h == hash && slice(strings, ends, symbol) == text,
+            |&(symbol, h)| h == hash && slice(strings, bounds, symbol) == text,
             |&(_, h)| spread(h),
         );
         match entry {
             hashbrown::hash_table::Entry::Occupied(found) => found.get().0,
             hashbrown::hash_table::Entry::Vacant(place) => {
-                let symbol = Symbol(self.ends.len() as u32);
+                let symbol = Symbol(self.hashes.len() as u32);
                 place.insert((symbol, hash));
                 self.text.push_str(text);
-                self.ends.push(self.text.len());
+                self.bounds.push(self.text.len());
                 self.hashes.push(hash);
                 symbol
             }
@@ -90,30 +102,30 @@ impl Interner {
         let hash = hash_text(text);
         self.table
             .find(spread(hash), |&(symbol, h)| {
-                h == hash && slice(&self.text, &self.ends, symbol) == text
+                h == hash && slice(&self.text, &self.bounds, symbol) == text
             })
             .map(|&(symbol, _)| symbol)
     }
 
     pub fn resolve(&self, symbol: Symbol) -> &str {
-        slice(&self.text, &self.ends, symbol)
+        slice(&self.text, &self.bounds, symbol)
     }
 
     pub fn len(&self) -> usize {
-        self.ends.len()
+        self.hashes.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.ends.is_empty()
+        self.hashes.is_empty()
     }
 }
 
 /// The string of `symbol`. Panics on a symbol of another interner beyond this one's end, as
 /// indexing a list of strings would.
-fn slice<'a>(text: &'a str, ends: &[usize], symbol: Symbol) -> &'a str {
+#[inline]
+fn slice<'a>(text: &'a str, bounds: &[usize], symbol: Symbol) -> &'a str {
     let i = symbol.0 as usize;
-    let start = if i == 0 { 0 } else { ends[i - 1] };
-    &text[start..ends[i]]
+    &text[bounds[i]..bounds[i + 1]]
 }
 
 #[cfg(test)]
