@@ -65,14 +65,16 @@ pub fn steps(input: &FileInput, prints: &mut Fingerprinter) -> Steps {
 /// motion line of the first unit with them.
 #[derive(Default)]
 pub struct Conflicts {
-    first: FxHashMap<u128, (u128, Span)>,
+    /// Each distinct step's first outputs (their fingerprint, as two words) and motion line.
+    first: super::first_seen::FirstSeen<([u64; 2], Span)>,
 }
 
 impl Conflicts {
     pub fn check(&mut self, file: FileId, steps: &Steps, out: &mut Vec<Diagnostic>) {
         for &(step, outputs, span, motion) in &steps.uses {
-            match self.first.get(&step) {
-                Some(&(first, first_span)) if first != outputs => {
+            let outputs_words = [outputs as u64, (outputs >> 64) as u64];
+            match self.first.get(step) {
+                Some(&(first, first_span)) if first != outputs_words => {
                     let motion = &steps.motions[motion as usize];
                     out.push(
                         Diagnostic::new(
@@ -89,7 +91,7 @@ impl Conflicts {
                 }
                 Some(_) => {}
                 None => {
-                    self.first.insert(step, (outputs, span));
+                    self.first.insert(step, (outputs_words, span));
                 }
             }
         }

@@ -4,6 +4,7 @@
 pub mod allow;
 pub mod containment;
 pub mod continuity;
+mod first_seen;
 pub mod fix;
 pub mod ids;
 pub mod known_motions;
@@ -67,13 +68,20 @@ impl<'a> FileInput<'a> {
     }
 }
 
-/// [`FileInput::whole_lines`] of a source.
+/// [`FileInput::whole_lines`] of a source. Found by looking for the `\n` before the span and
+/// the one after it, not through the line index: the repeated-unit rule asks this of every unit
+/// while parts are checked on all cores, and the index of a whole large file (built by one
+/// thread while the others wait, a word per line) is needed only to print line numbers.
 pub fn whole_lines(source: &Source, span: Span) -> Span {
-    let starts = source.line_starts();
-    let first = source.line_index(span.start as usize);
-    let last = source.line_index((span.end as usize).max(span.start as usize + 1) - 1);
-    let end = starts.get(last + 1).copied().unwrap_or(source.text.len());
-    Span::new(starts[first], end)
+    let text = source.text.as_bytes();
+    let start = (span.start as usize).min(text.len());
+    let first = memchr::memrchr(b'\n', &text[..start]).map_or(0, |i| i + 1);
+    let last = (span.end as usize).max(span.start as usize + 1) - 1;
+    let end = text
+        .get(last..)
+        .and_then(|rest| memchr::memchr(b'\n', rest))
+        .map_or(text.len(), |i| last + i + 1);
+    Span::new(first, end)
 }
 
 /// Everything lint found in one run.
@@ -800,5 +808,45 @@ declare_rule! {
         explanation: "A file of another kind (a list of utensils, notes) among the subgraphs. It is reported once, not once per line.",
         bad: "knife\nspoon\ncutting board\n",
         good: "O\tknife\t1\nM\tchop\nO\tonion\t0\nS\tchopped\n//\n",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::whole_lines;
+    use crate::source::{Source, Span};
+
+    /// The lines a span touches, as the line index finds them.
+    fn by_index(source: &Source, span: Span) -> Span {
+        let starts = source.line_starts();
+        let first = source.line_index(span.start as usize);
+        let last = source.line_index((span.end as usize).max(span.start as usize + 1) - 1);
+        let end = starts.get(last + 1).copied().unwrap_or(source.text.len());
+        Span::new(starts[first], end)
+    }
+
+    #[test]
+    fn whole_lines_agree_with_the_line_index() {
+        for text in [
+            "",
+            "\n",
+            "a",
+            "a\n",
+            "ab\n\ncd\nef",
+            "O\tx\t0\nM\tcut\n//\n\n",
+        ] {
+            let source = Source::new("t.txt", text);
+            let len = text.len() + 2;
+            for start in 0..len {
+                for end in 0..len {
+                    let span = Span::new(start, end);
+                    assert_eq!(
+                        whole_lines(&source, span),
+                        by_index(&source, span),
+                        "{text:?} {start}..{end}"
+                    );
+                }
+            }
+        }
     }
 }

@@ -9,7 +9,6 @@ use crate::diagnostic::{Diagnostic, Edit, Fix};
 use crate::model::fingerprint::Fingerprinter;
 use crate::rule::declare_rule;
 use crate::source::{FileId, Span};
-use rustc_hash::FxHashMap;
 
 /// F501 and F502, unit by unit.
 pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) {
@@ -84,14 +83,14 @@ pub fn prints(input: &FileInput, prints: &mut Fingerprinter) -> Vec<Print> {
 #[derive(Default)]
 pub struct Repeats {
     /// Each distinct unit's first motion span.
-    first: FxHashMap<u128, Span>,
+    first: super::first_seen::FirstSeen<Span>,
 }
 
 impl Repeats {
     /// Reports each unit of the next part that repeats an earlier unit of the file.
     pub fn check(&mut self, file: FileId, prints: &[Print], out: &mut Vec<Diagnostic>) {
         for p in prints {
-            match self.first.get(&p.print) {
+            match self.first.get(p.print) {
                 Some(&first) => out.push(
                     Diagnostic::new(&F503, file, p.motion, "the same unit twice in this file")
                         .with_label("repeated unit")

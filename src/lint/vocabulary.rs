@@ -190,81 +190,53 @@ impl Vocabulary {
     }
 
     /// F961 for each label with a more frequent near-identical label of its kind: one finding
-    /// per file that uses it.
+    /// per file that uses it. On all cores: the labels are sorted, indexed and judged in
+    /// parallel, and the findings come in the order of the sorted labels, as one pass gives.
     pub fn check(&self, out: &mut Vec<Diagnostic>) {
+        use rayon::prelude::*;
         for kind in [Kind::Object, Kind::State, Kind::Motion] {
             let map = &self.labels[kind as usize];
-            let mut labels: Vec<(&Box<str>, &Entry)> = map.iter().collect();
-            labels.sort_by(|a, b| a.0.cmp(b.0));
-            let names: Vec<&str> = labels.iter().map(|(l, _)| &***l).collect();
-            let mut by_variant = Vec::new();
-            let mut by_squeeze = Vec::new();
-            let mut buffer = String::new();
-            for (i, label) in names.iter().enumerate() {
-                for_each_deletion(label, &mut buffer, |variant| {
-                    by_variant.push((text_hash(variant), i as u32));
-                });
-                if label.len() <= MAX_VARIANT_LENGTH {
-                    by_squeeze.push((text_hash(&squeeze(label)), i as u32));
-                }
-            }
+            let mut sorted: Vec<(&str, &Entry)> = map.iter().map(|(l, e)| (&**l, e)).collect();
+            // Labels are distinct keys: an unstable sort gives the one order.
+            sorted.par_sort_unstable_by(|a, b| a.0.cmp(b.0));
+            // The labels copied side by side in their order, where the candidate tests read
+            // them (a label's variants are mostly its neighbours), not scattered over the heap.
+            let arena: String = sorted.iter().map(|(l, _)| *l).collect();
+            let mut at = 0;
+            let labels: Vec<(&str, &Entry)> = sorted
+                .iter()
+                .map(|&(l, e)| {
+                    at += l.len();
+                    (&arena[at - l.len()..at], e)
+                })
+                .collect();
+            drop(sorted);
+            let names: Vec<&str> = labels.iter().map(|(l, _)| *l).collect();
             let index = Index {
-                labels: &names,
-                by_variant: HashIndex::new(by_variant),
-                by_squeeze: HashIndex::new(by_squeeze),
+                labels: &labels,
+                by_variant: HashIndex::new(variants(&names)),
+                by_squeeze: HashIndex::new(
+                    names
+                        .par_iter()
+                        .enumerate()
+                        .filter(|(_, label)| label.len() <= MAX_VARIANT_LENGTH)
+                        .map(|(i, label)| (text_hash(&squeeze(label)), i as u32))
+                        .collect(),
+                ),
             };
-            for (label, entry) in labels {
-                let Some((better, better_entry)) = self.more_frequent(kind, label, entry, &index)
-                else {
-                    continue;
-                };
-                for uses in &entry.files {
-                    let Some(&first) = uses.places.first() else {
-                        continue;
-                    };
-                    let mut d = Diagnostic::new(
-                        &F961,
-                        uses.file,
-                        first,
-                        format!(
-                            "{} `{label}` looks like a variant of `{better}`",
-                            kind.noun()
-                        ),
-                    )
-                    .with_label(format!(
-                        "{} use{} in this file",
-                        uses.count,
-                        if uses.count == 1 { "" } else { "s" }
-                    ))
-                    .with_note(format!(
-                        "`{better}` is used {} times, `{label}` {} time{} in {} file{}",
-                        better_entry.count,
-                        entry.count,
-                        if entry.count == 1 { "" } else { "s" },
-                        entry.files.len(),
-                        if entry.files.len() == 1 { "" } else { "s" }
-                    ))
-                    .with_help(format!(
-                        "write `{better}`, unless `{label}` is really another {}",
-                        kind.noun()
-                    ))
-                    // Every use kept (a run of `--fix` takes the rest in its next rounds).
-                    .with_fix(Fix::unsafe_edit(
-                        format!("use the network's spelling `{better}`"),
-                        uses.places
-                            .iter()
-                            .map(|&s| Edit::replace(s, better))
-                            .collect(),
-                    ));
-                    for &s in uses.places.iter().skip(1) {
-                        d = d.with_secondary(uses.file, s, "also here");
-                    }
-                    if let Some((f, s)) = better_entry.first_place() {
-                        d = d.with_secondary(f, s, format!("`{better}` here"));
-                    }
-                    out.push(d);
-                }
-            }
+            let found: Vec<Diagnostic> = labels
+                .par_iter()
+                .with_min_len(256)
+                .flat_map_iter(|&(label, entry)| {
+                    let better = self.more_frequent(kind, label, entry, &index);
+                    better.into_iter().flat_map(move |(better, better_entry)| {
+                        entry.files.iter().filter_map(move |uses| {
+                            variant_finding(kind, label, entry, uses, better, better_entry)
+                        })
+                    })
+                })
+                .collect();
+            out.extend(found);
         }
     }
 
@@ -276,19 +248,17 @@ impl Vocabulary {
         index: &Index<'a>,
     ) -> Option<(&'a str, &'a Entry)> {
         let map = &self.labels[kind as usize];
-        let mut candidates: Vec<&str> = plural_forms(label)
+        let mut candidates: Vec<(&'a str, &'a Entry)> = plural_forms(label)
             .into_iter()
-            .filter_map(|p| map.get_key_value(p.as_str()).map(|(k, _)| &**k))
+            .filter_map(|p| map.get_key_value(p.as_str()).map(|(k, e)| (&**k, e)))
             .collect();
         let length = char_count(label);
         if length >= 5 && label.len() <= MAX_VARIANT_LENGTH {
-            let mut variants = Vec::new();
             let mut buffer = String::new();
-            for_each_deletion(label, &mut buffer, |v| variants.push(text_hash(v)));
-            for variant in variants {
+            for_each_deletion(label, &mut buffer, |variant| {
                 // A hash's labels: every real candidate, and now and then another label with
                 // the same hash, which the exact tests below turn away.
-                for other in index.get(&index.by_variant, variant) {
+                for &(other, other_entry) in index.get(&index.by_variant, text_hash(variant)) {
                     let other_length = char_count(other);
                     // One character more or less, in labels of six or more.
                     let indel = length >= 6
@@ -302,15 +272,15 @@ impl Vocabulary {
                             // only a vowel for a vowel in an object label, and only when no
                             // one video uses both.
                             Some(Slip::Vowel) => {
-                                kind == Kind::Object && !self.together(entry, &map[other])
+                                kind == Kind::Object && !self.together(entry, other_entry)
                             }
                             None => false,
                         };
                     if indel || slip {
-                        candidates.push(other);
+                        candidates.push((other, other_entry));
                     }
                 }
-            }
+            });
         }
         if length >= 6 {
             // The same letters with a doubled one moved: `cinammon` for `cinnamon`.
@@ -318,13 +288,12 @@ impl Vocabulary {
             candidates.extend(
                 index
                     .get(&index.by_squeeze, text_hash(&squeezed))
-                    .filter(|o| o.chars().count() == length && squeeze(o) == squeezed),
+                    .filter(|(o, _)| o.chars().count() == length && squeeze(o) == squeezed),
             );
         }
         candidates
             .into_iter()
-            .filter(|c| *c != label)
-            .filter_map(|c| map.get_key_value(c).map(|(k, e)| (&**k, e)))
+            .filter(|(c, _)| *c != label)
             // More uses, and in at least as many files: a label most files write (`tongs` in 50
             // files, `tong` 162 times in fewer) is the convention, not a slip.
             .filter(|(_, e)| e.count > entry.count && e.files.len() >= entry.files.len())
@@ -343,10 +312,108 @@ impl Vocabulary {
     }
 }
 
+/// The F961 of `label` in the file of `uses`, pointing to the more frequent `better`.
+fn variant_finding(
+    kind: Kind,
+    label: &str,
+    entry: &Entry,
+    uses: &FileUses,
+    better: &str,
+    better_entry: &Entry,
+) -> Option<Diagnostic> {
+    let &first = uses.places.first()?;
+    let mut d = Diagnostic::new(
+        &F961,
+        uses.file,
+        first,
+        format!(
+            "{} `{label}` looks like a variant of `{better}`",
+            kind.noun()
+        ),
+    )
+    .with_label(format!(
+        "{} use{} in this file",
+        uses.count,
+        if uses.count == 1 { "" } else { "s" }
+    ))
+    .with_note(format!(
+        "`{better}` is used {} times, `{label}` {} time{} in {} file{}",
+        better_entry.count,
+        entry.count,
+        if entry.count == 1 { "" } else { "s" },
+        entry.files.len(),
+        if entry.files.len() == 1 { "" } else { "s" }
+    ))
+    .with_help(format!(
+        "write `{better}`, unless `{label}` is really another {}",
+        kind.noun()
+    ))
+    // Every use kept (a run of `--fix` takes the rest in its next rounds).
+    .with_fix(Fix::unsafe_edit(
+        format!("use the network's spelling `{better}`"),
+        uses.places
+            .iter()
+            .map(|&s| Edit::replace(s, better))
+            .collect(),
+    ));
+    for &s in uses.places.iter().skip(1) {
+        d = d.with_secondary(uses.file, s, "also here");
+    }
+    if let Some((f, s)) = better_entry.first_place() {
+        d = d.with_secondary(f, s, format!("`{better}` here"));
+    }
+    Some(d)
+}
+
+/// The deletion index's entries of `names`: each label and each label with one character
+/// deleted, hashed, with the label's number. Filled on all cores into one array of the exact
+/// size (it is the largest thing the check holds: some fifteen million entries for a million
+/// labels).
+fn variants(names: &[&str]) -> Vec<(u32, u32)> {
+    use rayon::prelude::*;
+    let count = |label: &str| {
+        1 + if label.len() > MAX_VARIANT_LENGTH {
+            0
+        } else {
+            label.chars().count()
+        }
+    };
+    const CHUNK: usize = 4096;
+    let sizes: Vec<usize> = names
+        .par_chunks(CHUNK)
+        .map(|chunk| chunk.iter().map(|l| count(l)).sum())
+        .collect();
+    let mut entries = vec![(0u32, 0u32); sizes.iter().sum()];
+    let mut slices = Vec::with_capacity(sizes.len());
+    let mut rest = entries.as_mut_slice();
+    for &size in &sizes {
+        let (head, tail) = rest.split_at_mut(size);
+        slices.push(head);
+        rest = tail;
+    }
+    slices
+        .into_par_iter()
+        .zip(names.par_chunks(CHUNK))
+        .enumerate()
+        .for_each(|(c, (slots, chunk))| {
+            let mut buffer = String::new();
+            let mut slots = slots.iter_mut();
+            for (j, label) in chunk.iter().enumerate() {
+                let i = (c * CHUNK + j) as u32;
+                for_each_deletion(label, &mut buffer, |variant| {
+                    if let Some(slot) = slots.next() {
+                        *slot = (text_hash(variant), i);
+                    }
+                });
+            }
+        });
+    entries
+}
+
 /// The candidate indexes of one kind.
 struct Index<'a> {
-    /// The labels, by the numbers the indexes hold.
-    labels: &'a [&'a str],
+    /// The labels and their counts, by the numbers the indexes hold.
+    labels: &'a [(&'a str, &'a Entry)],
     /// Each label and each label with one character deleted, to the labels.
     by_variant: HashIndex,
     /// Each label with doubled letters made single, to the labels.
@@ -355,12 +422,16 @@ struct Index<'a> {
 
 impl<'a> Index<'a> {
     /// The labels whose text in `index` has this hash.
-    fn get<'i>(&self, index: &'i HashIndex, hash: u32) -> impl Iterator<Item = &'a str> + 'i
+    fn get<'i>(
+        &self,
+        index: &'i HashIndex,
+        hash: u32,
+    ) -> impl Iterator<Item = &'a (&'a str, &'a Entry)> + 'i
     where
         'a: 'i,
     {
         let labels = self.labels;
-        index.get(hash).map(move |i| labels[i as usize])
+        index.get(hash).map(move |i| &labels[i as usize])
     }
 }
 
@@ -376,8 +447,12 @@ struct HashIndex {
 
 impl HashIndex {
     fn new(mut entries: Vec<(u32, u32)>) -> HashIndex {
-        entries.sort_unstable();
-        let bits = (entries.len().max(1).next_power_of_two().trailing_zeros()).clamp(1, 24);
+        use rayon::prelude::*;
+        entries.par_sort_unstable();
+        // About two entries a bucket: the buckets' starts are a quarter of the entries' size.
+        let bits = (entries.len().max(1).next_power_of_two().trailing_zeros())
+            .saturating_sub(1)
+            .clamp(1, 24);
         let shift = 32 - bits;
         let mut starts = vec![0u32; (1 << bits) + 1];
         for &(hash, _) in &entries {
