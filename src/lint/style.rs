@@ -18,12 +18,7 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<(Box<str>, usi
             && let Some(StateValue::Ingredients { span, .. }) = &state.value
         {
             let text = input.text(*span);
-            // Most lists have no space at all: one memchr decides.
-            let spaced = memchr::memchr(b' ', text.as_bytes()).is_some();
-            if let Some(at) = spaced
-                .then(|| text.find(", ").or_else(|| text.find(" ,")))
-                .flatten()
-            {
+            if let Some(at) = space_by_comma(text) {
                 let tight = text.split(',').map(str::trim).collect::<Vec<_>>().join(",");
                 out.push(
                     input
@@ -49,6 +44,23 @@ pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<(Box<str>, usi
         .collect();
     labels.sort_unstable_by_key(|&(_, index, _)| index);
     labels
+}
+
+/// Where the first `, ` of an ingredient list is, else its first ` ,`: found from its commas
+/// (a list has few; its labels may have many spaces).
+fn space_by_comma(text: &str) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let mut commas = memchr::memchr_iter(b',', bytes);
+    let mut before = None;
+    for i in commas.by_ref() {
+        if bytes.get(i + 1) == Some(&b' ') {
+            return Some(i);
+        }
+        if before.is_none() && i > 0 && bytes[i - 1] == b' ' {
+            before = Some(i - 1);
+        }
+    }
+    before
 }
 
 fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
@@ -149,11 +161,16 @@ fn check_case<'a>(
     };
     let upper = |span: &Span| {
         let text = input.text(*span);
-        // ASCII text (nearly all) needs no decoding.
-        if text.is_ascii() {
-            text.bytes().any(|b| b.is_ascii_uppercase())
-        } else {
-            text.chars().any(char::is_uppercase)
+        // One pass over the bytes: ASCII text (nearly all) needs no decoding; from the first
+        // byte of another character on, the characters are decoded.
+        let bytes = text.as_bytes();
+        match bytes
+            .iter()
+            .position(|&b| b.is_ascii_uppercase() || !b.is_ascii())
+        {
+            None => false,
+            Some(i) if bytes[i].is_ascii() => true,
+            Some(i) => text[i..].chars().any(char::is_uppercase),
         }
     };
     if let Some(span) = first.iter().chain(value).find(|s| upper(s)) {
@@ -226,5 +243,34 @@ declare_rule! {
         explanation: "Ingredient names are trimmed when read, but readers that split at commas keep the space and see ` milk` as another ingredient.",
         bad: "S\tcontains\t{egg, milk}\n",
         good: "S\tcontains\t{egg,milk}\n",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::space_by_comma;
+
+    #[test]
+    fn space_by_comma_is_the_first_comma_space_else_the_first_space_comma() {
+        let lists = [
+            "",
+            "a",
+            "a,b",
+            "a, b",
+            "a ,b",
+            "a ,b, c",
+            "egg c1,milk c1",
+            "x , y",
+            ", a",
+            "a ,",
+            " ,",
+            ",",
+            "a b,c d ,e, f",
+            "é ,é",
+        ];
+        for text in lists {
+            let expected = text.find(", ").or_else(|| text.find(" ,"));
+            assert_eq!(space_by_comma(text), expected, "{text:?}");
+        }
     }
 }

@@ -6,9 +6,11 @@
 //! secondary labels.
 //!
 //! Linear in the vocabulary (and n log n for sorting its indexes): candidates come from a
-//! deletion index (each label and each label with one character deleted) and a squeeze index
-//! (doubled letters made single), never from comparing all pairs. The indexes hold 32-bit
-//! hashes of the variants, not the variants: a candidate is always tested exactly.
+//! deletion index (each label and each label with one character deleted; labels with a variant
+//! in common are neighbours once it is sorted, so one pass over it pairs them) and a squeeze
+//! index (doubled letters made single), never from comparing all pairs. The indexes hold 32-bit
+//! hashes of the variants, not the variants: a candidate is always tested exactly. The check
+//! runs on all cores and reports in the order of the sorted labels.
 
 use super::FileInput;
 use crate::diagnostic::{Diagnostic, Edit, Fix};
@@ -212,9 +214,13 @@ impl Vocabulary {
                 .collect();
             drop(sorted);
             let names: Vec<&str> = labels.iter().map(|(l, _)| *l).collect();
+            let mut by_variant = variants(&names);
+            by_variant.par_sort_unstable();
+            let near = self.near_pairs(kind, &labels, &by_variant);
+            drop(by_variant);
             let index = Index {
                 labels: &labels,
-                by_variant: HashIndex::new(variants(&names)),
+                near: &near,
                 by_squeeze: HashIndex::new(
                     names
                         .par_iter()
@@ -226,9 +232,10 @@ impl Vocabulary {
             };
             let found: Vec<Diagnostic> = labels
                 .par_iter()
+                .enumerate()
                 .with_min_len(256)
-                .flat_map_iter(|&(label, entry)| {
-                    let better = self.more_frequent(kind, label, entry, &index);
+                .flat_map_iter(|(i, &(label, entry))| {
+                    let better = self.more_frequent(kind, i as u32, label, entry, &index);
                     better.into_iter().flat_map(move |(better, better_entry)| {
                         entry.files.iter().filter_map(move |uses| {
                             variant_finding(kind, label, entry, uses, better, better_entry)
@@ -240,9 +247,86 @@ impl Vocabulary {
         }
     }
 
+    /// The pairs (label, other) of the sorted `labels` that differ by one character more or
+    /// less or by one slip (the tests of [`Vocabulary::more_frequent`]), by the labels'
+    /// numbers, sorted. `variants` is the deletion index sorted by hash: two labels with a
+    /// variant in common (or with variants of one hash, which the exact tests turn away) are
+    /// neighbours in it, so one pass over its runs of equal hashes finds every pair that
+    /// looking up each label's variants would, without a lookup per variant (a cache miss
+    /// each, in an index of millions).
+    fn near_pairs(
+        &self,
+        kind: Kind,
+        labels: &[(&str, &Entry)],
+        variants: &[(u32, u32)],
+    ) -> Vec<(u32, u32)> {
+        use rayon::prelude::*;
+        let lengths: Vec<usize> = labels.par_iter().map(|(l, _)| char_count(l)).collect();
+        let mut runs = Vec::new();
+        let mut start = 0;
+        while start < variants.len() {
+            let hash = variants[start].0;
+            let end = start + variants[start..].partition_point(|&(h, _)| h == hash);
+            if end - start > 1 {
+                runs.push((start, end));
+            }
+            start = end;
+        }
+        let lengths = &lengths;
+        let mut pairs: Vec<(u32, u32)> = runs
+            .par_iter()
+            .with_min_len(64)
+            .flat_map_iter(|&(start, end)| {
+                let run = &variants[start..end];
+                run.iter().flat_map(move |&(_, a)| {
+                    run.iter().filter_map(move |&(_, b)| {
+                        (a != b && self.near(kind, labels, lengths, a, b)).then_some((a, b))
+                    })
+                })
+            })
+            .collect();
+        pairs.par_sort_unstable();
+        pairs.dedup();
+        pairs
+    }
+
+    /// Whether `other` (by number) is a candidate for `label`: one character more or less, in
+    /// labels of six or more; two neighbours swapped, in labels of six or more; or one vowel
+    /// for another in object labels of five or more that no one video uses both of.
+    fn near(
+        &self,
+        kind: Kind,
+        labels: &[(&str, &Entry)],
+        lengths: &[usize],
+        label: u32,
+        other: u32,
+    ) -> bool {
+        let ((label, entry), length) = (labels[label as usize], lengths[label as usize]);
+        if length < 5 || label.len() > MAX_VARIANT_LENGTH {
+            return false;
+        }
+        let ((other, other_entry), other_length) =
+            (labels[other as usize], lengths[other as usize]);
+        // One character more or less, in labels of six or more.
+        let indel = length >= 6
+            && other_length >= 6
+            && other_length.abs_diff(length) == 1
+            && one_inserted(label, other);
+        let slip = other_length == length
+            && match one_slip(label, other) {
+                Some(Slip::Swap) => length >= 6,
+                // Substitutions (`batter`/`butter`) are too often two real words: only a vowel
+                // for a vowel in an object label, and only when no one video uses both.
+                Some(Slip::Vowel) => kind == Kind::Object && !self.together(entry, other_entry),
+                None => false,
+            };
+        indel || slip
+    }
+
     fn more_frequent<'a>(
         &'a self,
         kind: Kind,
+        number: u32,
         label: &str,
         entry: &Entry,
         index: &Index<'a>,
@@ -253,35 +337,15 @@ impl Vocabulary {
             .filter_map(|p| map.get_key_value(p.as_str()).map(|(k, e)| (&**k, e)))
             .collect();
         let length = char_count(label);
-        if length >= 5 && label.len() <= MAX_VARIANT_LENGTH {
-            let mut buffer = String::new();
-            for_each_deletion(label, &mut buffer, |variant| {
-                // A hash's labels: every real candidate, and now and then another label with
-                // the same hash, which the exact tests below turn away.
-                for &(other, other_entry) in index.get(&index.by_variant, text_hash(variant)) {
-                    let other_length = char_count(other);
-                    // One character more or less, in labels of six or more.
-                    let indel = length >= 6
-                        && other_length >= 6
-                        && other_length.abs_diff(length) == 1
-                        && one_inserted(label, other);
-                    let slip = other_length == length
-                        && match one_slip(label, other) {
-                            Some(Slip::Swap) => length >= 6,
-                            // Substitutions (`batter`/`butter`) are too often two real words:
-                            // only a vowel for a vowel in an object label, and only when no
-                            // one video uses both.
-                            Some(Slip::Vowel) => {
-                                kind == Kind::Object && !self.together(entry, other_entry)
-                            }
-                            None => false,
-                        };
-                    if indel || slip {
-                        candidates.push((other, other_entry));
-                    }
-                }
-            });
-        }
+        // The labels one character or one slip away.
+        let near = index.near;
+        let from = near.partition_point(|&(a, _)| a < number);
+        let to = from + near[from..].partition_point(|&(a, _)| a == number);
+        candidates.extend(
+            near[from..to]
+                .iter()
+                .map(|&(_, o)| index.labels[o as usize]),
+        );
         if length >= 6 {
             // The same letters with a doubled one moved: `cinammon` for `cinnamon`.
             let squeezed = squeeze(label);
@@ -414,8 +478,8 @@ fn variants(names: &[&str]) -> Vec<(u32, u32)> {
 struct Index<'a> {
     /// The labels and their counts, by the numbers the indexes hold.
     labels: &'a [(&'a str, &'a Entry)],
-    /// Each label and each label with one character deleted, to the labels.
-    by_variant: HashIndex,
+    /// Each label's candidates one character or one slip away ([`Vocabulary::near_pairs`]).
+    near: &'a [(u32, u32)],
     /// Each label with doubled letters made single, to the labels.
     by_squeeze: HashIndex,
 }
@@ -435,10 +499,9 @@ impl<'a> Index<'a> {
     }
 }
 
-/// A multimap from a text's 32-bit hash to label numbers: one sorted array of pairs and the
-/// start of each bucket of hashes (by their top bits), so a lookup is one bucket's scan. The
-/// deletion index of a million labels holds some fifteen million variants: as `String` keys
-/// they took about 100 bytes each, here 8 and a few for the buckets.
+/// A multimap from a text's 32-bit hash to label numbers (the squeezed labels): one sorted
+/// array of pairs and the start of each bucket of hashes (by their top bits), so a lookup is
+/// one bucket's scan.
 struct HashIndex {
     entries: Vec<(u32, u32)>,
     starts: Vec<u32>,
