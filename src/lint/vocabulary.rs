@@ -262,27 +262,50 @@ impl Vocabulary {
     ) -> Vec<(u32, u32)> {
         use rayon::prelude::*;
         let lengths: Vec<usize> = labels.par_iter().map(|(l, _)| char_count(l)).collect();
-        let mut runs = Vec::new();
-        let mut start = 0;
-        while start < variants.len() {
-            let hash = variants[start].0;
-            let end = start + variants[start..].partition_point(|&(h, _)| h == hash);
-            if end - start > 1 {
-                runs.push((start, end));
-            }
-            start = end;
+        // Pieces of the sorted index for the threads, each cut where a hash ends (a run of one
+        // hash is never split), so that no list of its runs is made.
+        let pieces = 64 * rayon::current_num_threads().max(1);
+        let mut cuts = vec![0];
+        for k in 1..pieces {
+            let at = (variants.len() * k / pieces).max(*cuts.last().unwrap_or(&0));
+            let hash = variants.get(at).map(|&(h, _)| h);
+            let at = at + variants[at..].partition_point(|&(h, _)| Some(h) == hash);
+            cuts.push(at);
         }
+        cuts.push(variants.len());
+        cuts.dedup();
         let lengths = &lengths;
-        let mut pairs: Vec<(u32, u32)> = runs
-            .par_iter()
-            .with_min_len(64)
-            .flat_map_iter(|&(start, end)| {
-                let run = &variants[start..end];
-                run.iter().flat_map(move |&(_, a)| {
-                    run.iter().filter_map(move |&(_, b)| {
-                        (a != b && self.near(kind, labels, lengths, a, b)).then_some((a, b))
-                    })
-                })
+        // Only the labels whose variants a lookup would have asked for (five characters or
+        // more, not too long) look through their runs: a run of many short labels (`a1`,
+        // `a2`, … all less one character `a`) costs its length, not its square.
+        let asks = move |a: u32| {
+            lengths[a as usize] >= 5 && labels[a as usize].0.len() <= MAX_VARIANT_LENGTH
+        };
+        let mut pairs: Vec<(u32, u32)> = cuts
+            .par_windows(2)
+            .flat_map_iter(|cut| {
+                let mut found = Vec::new();
+                let piece = &variants[cut[0]..cut[1]];
+                let mut start = 0;
+                while start < piece.len() {
+                    let hash = piece[start].0;
+                    let mut end = start + 1;
+                    while end < piece.len() && piece[end].0 == hash {
+                        end += 1;
+                    }
+                    let run = &piece[start..end];
+                    if run.len() > 1 {
+                        for &(_, a) in run.iter().filter(|&&(_, a)| asks(a)) {
+                            for &(_, b) in run {
+                                if a != b && self.near(kind, labels, lengths, a, b) {
+                                    found.push((a, b));
+                                }
+                            }
+                        }
+                    }
+                    start = end;
+                }
+                found
             })
             .collect();
         pairs.par_sort_unstable();
