@@ -110,7 +110,8 @@ impl Source {
     }
 
     pub fn line_starts(&self) -> &[usize] {
-        self.line_starts.get_or_init(|| line_starts(&self.text))
+        self.line_starts
+            .get_or_init(|| line_starts(&self.text, self.line_count))
     }
 
     /// The number of lines (as many as [`Source::line_starts`] has), without building the
@@ -157,10 +158,13 @@ impl Source {
     }
 }
 
-fn line_starts(text: &str) -> Vec<usize> {
-    std::iter::once(0)
-        .chain(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| i + 1))
-        .collect()
+/// The start of each of the `count` lines of `text`, in a vector of that size from the start
+/// (grown by doubling, the index of a large file took half as much again while it was built).
+fn line_starts(text: &str, count: usize) -> Vec<usize> {
+    let mut starts = Vec::with_capacity(count);
+    starts.push(0);
+    starts.extend(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| i + 1));
+    starts
 }
 
 /// All sources of one run, addressed by [`FileId`]; diagnostics point into it.
