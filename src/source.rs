@@ -112,7 +112,8 @@ impl Source {
 
     /// The byte offset of each line's start, as 32 bits (spans are 32-bit too).
     pub fn line_starts(&self) -> &[u32] {
-        self.line_starts.get_or_init(|| line_starts(&self.text))
+        self.line_starts
+            .get_or_init(|| line_starts(&self.text, self.line_count))
     }
 
     /// The number of lines (as many as [`Source::line_starts`] has), without building the
@@ -161,10 +162,13 @@ impl Source {
     }
 }
 
-fn line_starts(text: &str) -> Vec<u32> {
-    std::iter::once(0)
-        .chain(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| (i + 1) as u32))
-        .collect()
+/// The start of each of the `count` lines of `text`, in a vector of that size from the start
+/// (grown by doubling, the index of a large file took half as much again while it was built).
+fn line_starts(text: &str, count: usize) -> Vec<u32> {
+    let mut starts = Vec::with_capacity(count);
+    starts.push(0);
+    starts.extend(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| (i + 1) as u32));
+    starts
 }
 
 /// All sources of one run, addressed by [`FileId`]; diagnostics point into it.
