@@ -297,6 +297,21 @@ pub fn plan_each(
         }
     }
     let names: Vec<String> = network_db.iter().map(|(_, s)| s.name.clone()).collect();
+    // The units skipped for lint errors, read again for explanations; then the network's text
+    // is no longer needed (it is as large as the file) and is freed before planning.
+    let skipped = {
+        let name = |f: FileId| crate::plan::planner::file_name(&names, f);
+        crate::plan::skipped::skipped_units(&network_db, &merged.dropped, &name)
+    };
+    drop(network_db);
+    // Of the merge, planning needs only the network.
+    let crate::merge::Merged {
+        network,
+        sources,
+        diagnostics,
+        ..
+    } = merged;
+    drop((sources, diagnostics));
     // The kitchen and the rates.
     let kitchen = if bundled {
         let (name, text) = crate::plan::embedded::KITCHEN;
@@ -353,8 +368,7 @@ pub fn plan_each(
     {
         return Err("this algorithm ranks by success rate: give --motions FILE".into());
     }
-    let merged_dropped = merged.dropped;
-    let mut planner = Planner::new(merged.network, names, &kitchen, rates);
+    let mut planner = Planner::new(network, names, &kitchen, rates);
     let goal_ids: Vec<crate::model::ObjectId> = goals.iter().map(|g| planner.intern(g)).collect();
     let (problem, reach) = planner.prepare();
     let names = |f: FileId| planner.name(f);
@@ -404,7 +418,6 @@ pub fn plan_each(
         }
         return Ok(Status::Usage);
     }
-    let skipped = crate::plan::skipped::skipped_units(&network_db, &merged_dropped, &names);
     let settings = crate::plan::Settings {
         cost,
         rates: planner.rates.as_ref(),

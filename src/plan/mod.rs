@@ -6,6 +6,7 @@
 pub mod chain;
 pub mod embedded;
 pub mod explain;
+mod goals;
 pub mod minimal;
 pub mod optimal;
 pub mod output;
@@ -270,15 +271,13 @@ pub fn resolve_goal_noting(problem: &Problem, goal: ObjectId) -> (GoalMatch, Opt
         return (exact, None);
     }
     let network = problem.network;
-    let label = network.label(goal).to_lowercase();
-    let mut labels: Vec<crate::model::Symbol> = network
-        .objects
+    let own = network.object(goal).label;
+    let mut labels: Vec<crate::model::Symbol> = problem
+        .labels_by_lowercase()
+        .get(&network.label(goal).to_lowercase())
         .iter()
-        .filter(|(_, o)| {
-            o.label != network.object(goal).label
-                && network.symbols.resolve(o.label).to_lowercase() == label
-        })
-        .map(|(_, o)| o.label)
+        .copied()
+        .filter(|&l| l != own)
         .collect();
     labels.sort_unstable();
     labels.dedup();
@@ -319,11 +318,18 @@ fn match_label(problem: &Problem, goal: ObjectId, labels: &[crate::model::Symbol
         return GoalMatch::Found(goal);
     }
     let wanted: &Object = network.object(goal);
-    let candidates: Vec<ObjectId> = network
-        .objects
+    // The objects of those labels, in id order (`labels` holds each label once).
+    let by_label = problem.objects_by_label();
+    let mut of_labels: Vec<ObjectId> = labels
         .iter()
-        .filter(|(id, o)| labels.contains(&o.label) && made(*id) && o.has_states_of(wanted))
-        .map(|(id, _)| id)
+        .flat_map(|&l| by_label.of(l).iter().copied())
+        .collect();
+    if labels.len() > 1 {
+        of_labels.sort_unstable();
+    }
+    let candidates: Vec<ObjectId> = of_labels
+        .into_iter()
+        .filter(|&id| made(id) && network.object(id).has_states_of(wanted))
         .collect();
     let finals: Vec<ObjectId> = candidates
         .iter()
@@ -343,23 +349,15 @@ fn match_label(problem: &Problem, goal: ObjectId, labels: &[crate::model::Symbol
 }
 
 /// Made objects nearest to a goal that is not: the same label with other states first, then
-/// labels a few edits away.
+/// labels a few edits away (at most half the label's length in bytes, at least 2), five at most.
+/// One bounded walk of the trie of made labels ([`goals::LabelTrie`]).
 fn closest_labels(problem: &Problem, goal: ObjectId) -> Vec<String> {
-    let network = problem.network;
-    let label = network.label(goal);
-    let mut scored: Vec<(usize, String)> = network
-        .objects
-        .iter()
-        .filter(|(id, _)| !problem.producers[id.0 as usize].is_empty())
-        .map(|(id, o)| {
-            (
-                strsim::levenshtein(label, network.symbols.resolve(o.label)),
-                network.describe(id),
-            )
-        })
-        .filter(|(d, _)| *d <= (label.len() / 2).max(2))
-        .collect();
-    scored.sort();
-    scored.dedup();
-    scored.into_iter().take(5).map(|(_, s)| s).collect()
+    let label = problem.network.label(goal);
+    let limit = (label.len() / 2).max(2);
+    problem
+        .label_trie()
+        .closest(problem, label, limit, 5)
+        .into_iter()
+        .map(|(_, s)| s)
+        .collect()
 }

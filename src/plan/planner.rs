@@ -44,10 +44,7 @@ impl Planner {
     }
 
     pub fn name(&self, file: FileId) -> String {
-        self.names
-            .get(file.0 as usize)
-            .cloned()
-            .unwrap_or_else(|| format!("file {}", file.0))
+        file_name(&self.names, file)
     }
 
     /// The planning graph and its fixpoint.
@@ -56,6 +53,14 @@ impl Planner {
         let reach = Reach::compute(&problem);
         (problem, reach)
     }
+}
+
+/// The name of `file` in `names` (by [`FileId`]), or `file N` when it has none.
+pub fn file_name(names: &[String], file: FileId) -> String {
+    names
+        .get(file.0 as usize)
+        .cloned()
+        .unwrap_or_else(|| format!("file {}", file.0))
 }
 
 /// The command line options that select exactly this object as a goal.

@@ -12,7 +12,8 @@
 //! everything else must match exactly.
 
 use crate::model::{FunctionalUnit, Network, Object, ObjectId, Relation, Symbol};
-use rustc_hash::{FxHashMap, FxHashSet};
+use rustc_hash::FxHashMap;
+use std::sync::OnceLock;
 
 /// One way to make objects: a unit, or an alias (`U (contains {x})` is had when `x (…, in [U])`
 /// is).
@@ -41,14 +42,61 @@ pub struct Problem<'n> {
     pub steps: Vec<Step>,
     /// For each object, the steps that make it (units in network order, then aliases),
     /// excluding steps that also need it.
-    pub producers: Vec<Vec<u32>>,
+    pub producers: Lists,
     /// For each object, the steps that need it.
-    pub consumers: Vec<Vec<u32>>,
+    pub consumers: Lists,
     /// Objects had from the kitchen: the items themselves, and `U (contains {x})` for an item
     /// `x (…, in [U])`.
     pub kitchen: Vec<bool>,
     /// The kitchen items as given, for explanations ("kitchen has egg (cracked)").
     pub kitchen_items: Vec<ObjectId>,
+    /// The indexes of goal matching, each built on first use.
+    objects_by_label: OnceLock<super::goals::ObjectsByLabel>,
+    labels_by_lowercase: OnceLock<super::goals::LabelsByLowercase>,
+    label_trie: OnceLock<super::goals::LabelTrie>,
+}
+
+/// A list of step indices for each object, all in one array: `lists[o]` is a slice.
+#[derive(Debug, Clone, Default)]
+pub struct Lists {
+    /// `starts[o]..starts[o + 1]` is the range of object `o` in `items`.
+    starts: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Lists {
+    /// The lists of `count` objects from `(object, step)` pairs, each list in the order given.
+    fn build(count: usize, pairs: impl Fn(&mut dyn FnMut(usize, u32))) -> Lists {
+        let mut starts = vec![0u32; count + 1];
+        pairs(&mut |o, _| starts[o + 1] += 1);
+        for o in 0..count {
+            starts[o + 1] += starts[o];
+        }
+        let mut next = starts[..count].to_vec();
+        let mut items = vec![0u32; starts[count] as usize];
+        pairs(&mut |o, step| {
+            items[next[o] as usize] = step;
+            next[o] += 1;
+        });
+        Lists { starts, items }
+    }
+
+    /// The number of lists (of objects).
+    pub fn len(&self) -> usize {
+        self.starts.len().saturating_sub(1)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl std::ops::Index<usize> for Lists {
+    type Output = [u32];
+
+    fn index(&self, object: usize) -> &[u32] {
+        &self.items[self.starts[object] as usize..self.starts[object + 1] as usize]
+    }
 }
 
 /// The one content `x` of `U (contains {x})` when that is the object's only state.
@@ -137,9 +185,7 @@ impl<'n> Problem<'n> {
         for id in from_kitchen {
             present[id.0 as usize] = true;
         }
-        let mut producers = vec![Vec::new(); objects];
-        let mut consumers = vec![Vec::new(); objects];
-        for (index, step) in steps.iter_mut().enumerate() {
+        for step in steps.iter_mut() {
             // A unit never counts as a way to make what it needs itself.
             step.produces = step
                 .makes
@@ -147,13 +193,21 @@ impl<'n> Problem<'n> {
                 .copied()
                 .filter(|o| step.needs.binary_search(o).is_err())
                 .collect();
-            for &o in &step.produces {
-                producers[o.0 as usize].push(index as u32);
-            }
-            for &o in &step.needs {
-                consumers[o.0 as usize].push(index as u32);
-            }
         }
+        let producers = Lists::build(objects, |add| {
+            for (index, step) in steps.iter().enumerate() {
+                for &o in &step.produces {
+                    add(o.0 as usize, index as u32);
+                }
+            }
+        });
+        let consumers = Lists::build(objects, |add| {
+            for (index, step) in steps.iter().enumerate() {
+                for &o in &step.needs {
+                    add(o.0 as usize, index as u32);
+                }
+            }
+        });
         Problem {
             network,
             steps,
@@ -161,7 +215,28 @@ impl<'n> Problem<'n> {
             consumers,
             kitchen: present,
             kitchen_items: kitchen.to_vec(),
+            objects_by_label: OnceLock::new(),
+            labels_by_lowercase: OnceLock::new(),
+            label_trie: OnceLock::new(),
         }
+    }
+
+    /// Every object of each label (built on first use).
+    pub(crate) fn objects_by_label(&self) -> &super::goals::ObjectsByLabel {
+        self.objects_by_label
+            .get_or_init(|| super::goals::ObjectsByLabel::new(self))
+    }
+
+    /// The labels of each lower-case spelling (built on first use).
+    pub(crate) fn labels_by_lowercase(&self) -> &super::goals::LabelsByLowercase {
+        self.labels_by_lowercase
+            .get_or_init(|| super::goals::LabelsByLowercase::new(self, self.objects_by_label()))
+    }
+
+    /// The trie of the labels of made objects (built on first use).
+    pub(crate) fn label_trie(&self) -> &super::goals::LabelTrie {
+        self.label_trie
+            .get_or_init(|| super::goals::LabelTrie::new(self, self.objects_by_label()))
     }
 
     pub fn in_kitchen(&self, object: ObjectId) -> bool {
@@ -183,7 +258,15 @@ impl<'n> Problem<'n> {
 /// `xi` is also needed as an object labelled `xi` in `[U]`: the unit describes it by its
 /// contents.
 fn apply_container_rule(network: &Network, needs: Vec<ObjectId>) -> Vec<ObjectId> {
-    let inside: FxHashSet<(Symbol, Symbol)> = needs
+    // Nothing to drop unless some need is a container of contents only.
+    if !needs
+        .iter()
+        .any(|&id| only_contents(network, network.object(id)).is_some())
+    {
+        return needs;
+    }
+    // (label, container) of every `label (…, in [container])` need, sorted for lookups.
+    let mut inside: Vec<(Symbol, Symbol)> = needs
         .iter()
         .flat_map(|&id| {
             let object = network.object(id);
@@ -193,12 +276,15 @@ fn apply_container_rule(network: &Network, needs: Vec<ObjectId>) -> Vec<ObjectId
     if inside.is_empty() {
         return needs;
     }
+    inside.sort_unstable();
     needs
         .into_iter()
         .filter(|&id| {
             let object = network.object(id);
             match only_contents(network, object) {
-                Some(items) => !items.iter().all(|x| inside.contains(&(*x, object.label))),
+                Some(items) => !items
+                    .iter()
+                    .all(|x| inside.binary_search(&(*x, object.label)).is_ok()),
                 None => true,
             }
         })
