@@ -8,8 +8,9 @@
 //! FOON_CORPUS=../shared/corpus cargo run --release --example big_network -- SCRATCH_DIR [ROWS]
 //! ```
 //!
-//! ROWS picks rows by name (`lint,merge,plan,concat,cut,growth,huge,motions,goals,all`; default
-//! every row but `huge`, the 1 GB file). The network is `course/FOON.txt` copied 421 times
+//! ROWS picks rows by name (`lint,merge,plan,concat,cut,growth,huge,motions,goals,all-algorithms`,
+//! or `all` for every row; default every row but `huge`, the 1 GB file, and `all-algorithms`,
+//! `plan --algorithm all` on 1.5M units). The network is `course/FOON.txt` copied 421 times
 //! (1,000,717 units, 289 MB), each object label of copy k, in `O` lines and in `[..]` and `{..}`
 //! values, followed by ` c{k}`, so the vocabulary grows with the network as real data's does.
 //! Each command runs three times (`BIG_NETWORK_RUNS=N` for another count); the figures are
@@ -83,10 +84,7 @@ fn main() {
         let kitchen = dir.join("kitchen.json");
         let goals_file = dir.join("goals.json");
         let goals = suffixed_records(&corpus.join("course/goal_nodes.json"), 0);
-        write_if_missing(&kitchen, || {
-            serde_json::to_string(&suffixed_records(&corpus.join("course/kitchen.json"), 0))
-                .expect("json")
-        });
+        std::fs::write(&kitchen, course_kitchen(&corpus, 0)).expect("kitchen");
         std::fs::write(&goals_file, serde_json::to_string(&goals).expect("json")).expect("goals");
         // The first goal alone, as a goals file (its label alone matches several objects).
         let first = dir.join("goal.json");
@@ -248,6 +246,48 @@ fn main() {
             path(&corpus.join("course/FOON.txt")),
         ]);
         println!("{}", run.row("foon motions, 1M repeated rate lines", None));
+    }
+    if wants("all-algorithms") {
+        // `--algorithm all` on 1.5M units (630 copies), for the first goal with a plan, against
+        // one algorithm alone: the memory should be about one algorithm's.
+        let big = dir.join("net-1.5m.txt");
+        write_if_missing(&big, || copies(&course, 0..630));
+        let merged_big = dir.join("merged-1.5m.txt");
+        let run = bench.foon(&[
+            "merge",
+            "--skip-invalid",
+            path(&big),
+            "-o",
+            path(&merged_big),
+        ]);
+        println!("{}", run.row("foon merge, 1.5M units (630 copies)", None));
+        let kitchen = dir.join("kitchen.json");
+        std::fs::write(&kitchen, course_kitchen(&corpus, 0)).expect("kitchen");
+        let goal = dir.join("greek-salad.json");
+        let goals = suffixed_records(&corpus.join("course/goal_nodes.json"), 0);
+        std::fs::write(&goal, serde_json::to_string(&goals[1..2]).expect("json")).expect("goal");
+        let motions = corpus.join("course/motion.txt");
+        for algorithm in ["optimal", "all"] {
+            let plan_dir = dir.join(format!("plans-{algorithm}"));
+            let _ = std::fs::remove_dir_all(&plan_dir);
+            let run = bench.foon(&[
+                "plan",
+                "--network",
+                path(&merged_big),
+                "--kitchen",
+                path(&kitchen),
+                "--motions",
+                path(&motions),
+                "--goals",
+                path(&goal),
+                "--algorithm",
+                algorithm,
+                "-o",
+                path(&plan_dir),
+            ]);
+            let what = format!("plan --algorithm {algorithm}, 1.5M units, one goal");
+            println!("{}", run.row(&what, None));
+        }
     }
     if wants("goals") {
         let kitchen = dir.join("kitchen.json");
@@ -439,6 +479,22 @@ fn copies(course: &str, ks: std::ops::Range<usize>) -> String {
         }
     }
     out
+}
+
+/// The course kitchen of copy `k`, corrected as the tests correct it: its one item with a lint
+/// error (F403: a cutting board `empty` that contains garlic bread) loses the `empty` state;
+/// with it, `foon plan` would stop at the kitchen's error and plan nothing.
+fn course_kitchen(corpus: &Path, k: usize) -> String {
+    let mut items = suffixed_records(&corpus.join("course/kitchen.json"), k);
+    for item in &mut items {
+        if item["label"] == format!("cutting board c{k}")
+            && item["states"] == serde_json::json!(["empty"])
+            && item["ingredients"] == serde_json::json!([format!("garlic bread c{k}")])
+        {
+            item["states"] = serde_json::json!([]);
+        }
+    }
+    serde_json::to_string(&items).expect("json")
 }
 
 /// A kitchen or goal list with ` c{k}` after each label, ingredient and container.

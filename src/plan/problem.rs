@@ -122,39 +122,93 @@ pub fn only_contents<'o>(network: &Network, object: &'o Object) -> Option<&'o [S
     }
 }
 
-/// The containers `U` of an object's `in [U]` states.
-fn containers<'o>(network: &'o Network, object: &'o Object) -> impl Iterator<Item = Symbol> + 'o {
-    object.states.iter().filter_map(move |s| match s.relation {
-        Relation::Object(container) if network.symbols.resolve(s.name) == "in" => Some(container),
-        _ => None,
-    })
+/// The symbols of `contains` and `in` in a network, so that the graph is built comparing
+/// symbols, not strings.
+#[derive(Clone, Copy)]
+struct Words {
+    contains: Option<Symbol>,
+    inside: Option<Symbol>,
+}
+
+impl Words {
+    fn of(network: &Network) -> Words {
+        Words {
+            contains: network.symbols.get("contains"),
+            inside: network.symbols.get("in"),
+        }
+    }
+
+    /// [`only_contents`].
+    fn only_contents(self, object: &Object) -> Option<&[Symbol]> {
+        match &*object.states {
+            [state] => match &state.relation {
+                Relation::Ingredients(items)
+                    if !items.is_empty() && Some(state.name) == self.contains =>
+                {
+                    Some(items)
+                }
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// [`single_content`].
+    fn single_content(self, object: &Object) -> Option<Symbol> {
+        match self.only_contents(object)? {
+            [x] => Some(*x),
+            _ => None,
+        }
+    }
+
+    /// The containers `U` of an object's `in [U]` states.
+    fn containers(self, object: &Object) -> impl Iterator<Item = Symbol> + '_ {
+        object.states.iter().filter_map(move |s| match s.relation {
+            Relation::Object(container) if Some(s.name) == self.inside => Some(container),
+            _ => None,
+        })
+    }
 }
 
 impl<'n> Problem<'n> {
     /// Builds the graph. `kitchen` are object ids in `network.objects` (intern kitchen items
-    /// into the network before calling). Linear in the size of the network.
+    /// into the network before calling). Linear in the size of the network; the units' steps
+    /// are built on all cores (each from its unit alone), in network order.
     pub fn new(network: &'n Network, kitchen: &[ObjectId]) -> Problem<'n> {
+        use rayon::prelude::*;
         let objects = network.objects.len();
-        let mut steps = Vec::with_capacity(network.units.len());
-        for (index, unit) in network.units.iter().enumerate() {
-            let mut needs: Vec<ObjectId> = unit.input_ids().collect();
-            needs.sort_unstable();
-            needs.dedup();
-            let needs = apply_container_rule(network, needs);
-            let mut makes: Vec<ObjectId> = unit.output_ids().collect();
-            makes.sort_unstable();
-            makes.dedup();
-            steps.push(Step {
-                unit: Some(index),
-                needs,
-                makes,
-                produces: Vec::new(),
-            });
-        }
+        let words = Words::of(network);
+        let mut steps: Vec<Step> = network
+            .units
+            .par_iter()
+            .enumerate()
+            .with_min_len(4_096)
+            .map(|(index, unit)| {
+                let mut needs: Vec<ObjectId> = unit.input_ids().collect();
+                needs.sort_unstable();
+                needs.dedup();
+                let needs = apply_container_rule(network, words, needs);
+                let mut makes: Vec<ObjectId> = unit.output_ids().collect();
+                makes.sort_unstable();
+                makes.dedup();
+                // A unit never counts as a way to make what it needs itself.
+                let produces = makes
+                    .iter()
+                    .copied()
+                    .filter(|o| needs.binary_search(o).is_err())
+                    .collect();
+                Step {
+                    unit: Some(index),
+                    needs,
+                    makes,
+                    produces,
+                }
+            })
+            .collect();
         // Aliases: every `x (…, in [U])` of the network makes `U (contains {x})`.
         let mut inside: FxHashMap<(Symbol, Symbol), Vec<ObjectId>> = FxHashMap::default();
         for (id, object) in network.objects.iter() {
-            for container in containers(network, object) {
+            for container in words.containers(object) {
                 inside
                     .entry((object.label, container))
                     .or_default()
@@ -167,32 +221,25 @@ impl<'n> Problem<'n> {
         }
         let mut from_kitchen = Vec::new();
         for (id, object) in network.objects.iter() {
-            let Some(x) = single_content(network, object) else {
+            let Some(x) = words.single_content(object) else {
                 continue;
             };
             for &content in inside.get(&(x, object.label)).into_iter().flatten() {
                 if present[content.0 as usize] {
                     from_kitchen.push(id);
                 }
+                // An alias needs its content, never what it makes (the two differ in label
+                // or states): it produces what it makes.
                 steps.push(Step {
                     unit: None,
                     needs: vec![content],
                     makes: vec![id],
-                    produces: Vec::new(),
+                    produces: if content == id { Vec::new() } else { vec![id] },
                 });
             }
         }
         for id in from_kitchen {
             present[id.0 as usize] = true;
-        }
-        for step in steps.iter_mut() {
-            // A unit never counts as a way to make what it needs itself.
-            step.produces = step
-                .makes
-                .iter()
-                .copied()
-                .filter(|o| step.needs.binary_search(o).is_err())
-                .collect();
         }
         let producers = Lists::build(objects, |add| {
             for (index, step) in steps.iter().enumerate() {
@@ -257,11 +304,11 @@ impl<'n> Problem<'n> {
 /// Drops from `needs` each container `U (contains {x1,…,xn})` with no other state whose every
 /// `xi` is also needed as an object labelled `xi` in `[U]`: the unit describes it by its
 /// contents.
-fn apply_container_rule(network: &Network, needs: Vec<ObjectId>) -> Vec<ObjectId> {
+fn apply_container_rule(network: &Network, words: Words, needs: Vec<ObjectId>) -> Vec<ObjectId> {
     // Nothing to drop unless some need is a container of contents only.
     if !needs
         .iter()
-        .any(|&id| only_contents(network, network.object(id)).is_some())
+        .any(|&id| words.only_contents(network.object(id)).is_some())
     {
         return needs;
     }
@@ -270,7 +317,7 @@ fn apply_container_rule(network: &Network, needs: Vec<ObjectId>) -> Vec<ObjectId
         .iter()
         .flat_map(|&id| {
             let object = network.object(id);
-            containers(network, object).map(move |c| (object.label, c))
+            words.containers(object).map(move |c| (object.label, c))
         })
         .collect();
     if inside.is_empty() {
@@ -281,7 +328,7 @@ fn apply_container_rule(network: &Network, needs: Vec<ObjectId>) -> Vec<ObjectId
         .into_iter()
         .filter(|&id| {
             let object = network.object(id);
-            match only_contents(network, object) {
+            match words.only_contents(object) {
                 Some(items) => !items
                     .iter()
                     .all(|x| inside.binary_search(&(*x, object.label)).is_ok()),
