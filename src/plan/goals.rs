@@ -183,9 +183,9 @@ impl LabelTrie {
         let width = m + 1;
         let max_depth = self.nodes.iter().map(|n| n.depth).max().unwrap_or(0) as usize;
         // Row `d` of the edit-distance table for the node at depth `d` on the current path.
-        let mut rows = vec![0usize; (max_depth + 1) * width];
+        let mut rows = vec![0u32; (max_depth + 1) * width];
         for (j, cell) in rows[..width].iter_mut().enumerate() {
-            *cell = j;
+            *cell = j as u32;
         }
         let mut found: BTreeSet<(usize, String)> = BTreeSet::new();
         let mut bound = limit;
@@ -203,6 +203,7 @@ impl LabelTrie {
         {
             add(root.label, m, &mut bound);
         }
+        let m32 = m as u32;
         let mut i = 1;
         while i < self.nodes.len() {
             let node = &self.nodes[i];
@@ -210,31 +211,29 @@ impl LabelTrie {
             let (before, after) = rows.split_at_mut(d * width);
             let previous = &before[(d - 1) * width..];
             let row = &mut after[..width];
-            row[0] = d;
-            for j in 1..width {
-                let substitute = previous[j - 1] + usize::from(query[j - 1] != node.ch);
-                row[j] = substitute.min(previous[j] + 1).min(row[j - 1] + 1);
-            }
             // No label below is nearer than the best split of it: this prefix against the
             // query's first `j` characters, then the rest of the label (of a length the subtree
-            // has) against the rest of the query.
-            let (shortest, longest) = (node.min_len as usize - d, node.max_len as usize - d);
-            let lower = (0..width)
-                .map(|j| {
-                    let rest = m - j;
-                    row[j]
-                        + rest
-                            .saturating_sub(longest)
-                            .max(shortest.saturating_sub(rest))
-                })
-                .min()
-                .unwrap_or(usize::MAX);
-            if lower > bound {
+            // has) against the rest of the query, which costs at least the difference in length.
+            let (shortest, longest) = (node.min_len - node.depth, node.max_len - node.depth);
+            let gap = |rest: u32| {
+                rest.saturating_sub(longest)
+                    .max(shortest.saturating_sub(rest))
+            };
+            let mut left = node.depth;
+            row[0] = left;
+            let mut lower = left + gap(m32);
+            for j in 1..width {
+                let substitute = previous[j - 1] + u32::from(query[j - 1] != node.ch);
+                left = substitute.min(previous[j] + 1).min(left + 1);
+                row[j] = left;
+                lower = lower.min(left + gap(m32 - j as u32));
+            }
+            if lower as usize > bound {
                 i = node.end as usize;
                 continue;
             }
-            if node.label != u32::MAX && row[m] <= bound {
-                add(node.label, row[m], &mut bound);
+            if node.label != u32::MAX && row[m] as usize <= bound {
+                add(node.label, row[m] as usize, &mut bound);
             }
             i += 1;
         }
