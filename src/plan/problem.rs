@@ -12,7 +12,8 @@
 //! everything else must match exactly.
 
 use crate::model::{FunctionalUnit, Network, Object, ObjectId, Relation, Symbol};
-use rustc_hash::{FxHashMap, FxHashSet};
+use rustc_hash::FxHashMap;
+use std::sync::OnceLock;
 
 /// One way to make objects: a unit, or an alias (`U (contains {x})` is had when `x (…, in [U])`
 /// is).
@@ -41,14 +42,61 @@ pub struct Problem<'n> {
     pub steps: Vec<Step>,
     /// For each object, the steps that make it (units in network order, then aliases),
     /// excluding steps that also need it.
-    pub producers: Vec<Vec<u32>>,
+    pub producers: Lists,
     /// For each object, the steps that need it.
-    pub consumers: Vec<Vec<u32>>,
+    pub consumers: Lists,
     /// Objects had from the kitchen: the items themselves, and `U (contains {x})` for an item
     /// `x (…, in [U])`.
     pub kitchen: Vec<bool>,
     /// The kitchen items as given, for explanations ("kitchen has egg (cracked)").
     pub kitchen_items: Vec<ObjectId>,
+    /// The indexes of goal matching, each built on first use.
+    objects_by_label: OnceLock<super::goals::ObjectsByLabel>,
+    labels_by_lowercase: OnceLock<super::goals::LabelsByLowercase>,
+    label_trie: OnceLock<super::goals::LabelTrie>,
+}
+
+/// A list of step indices for each object, all in one array: `lists[o]` is a slice.
+#[derive(Debug, Clone, Default)]
+pub struct Lists {
+    /// `starts[o]..starts[o + 1]` is the range of object `o` in `items`.
+    starts: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Lists {
+    /// The lists of `count` objects from `(object, step)` pairs, each list in the order given.
+    fn build(count: usize, pairs: impl Fn(&mut dyn FnMut(usize, u32))) -> Lists {
+        let mut starts = vec![0u32; count + 1];
+        pairs(&mut |o, _| starts[o + 1] += 1);
+        for o in 0..count {
+            starts[o + 1] += starts[o];
+        }
+        let mut next = starts[..count].to_vec();
+        let mut items = vec![0u32; starts[count] as usize];
+        pairs(&mut |o, step| {
+            items[next[o] as usize] = step;
+            next[o] += 1;
+        });
+        Lists { starts, items }
+    }
+
+    /// The number of lists (of objects).
+    pub fn len(&self) -> usize {
+        self.starts.len().saturating_sub(1)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl std::ops::Index<usize> for Lists {
+    type Output = [u32];
+
+    fn index(&self, object: usize) -> &[u32] {
+        &self.items[self.starts[object] as usize..self.starts[object + 1] as usize]
+    }
 }
 
 /// The one content `x` of `U (contains {x})` when that is the object's only state.
@@ -74,39 +122,93 @@ pub fn only_contents<'o>(network: &Network, object: &'o Object) -> Option<&'o [S
     }
 }
 
-/// The containers `U` of an object's `in [U]` states.
-fn containers<'o>(network: &'o Network, object: &'o Object) -> impl Iterator<Item = Symbol> + 'o {
-    object.states.iter().filter_map(move |s| match s.relation {
-        Relation::Object(container) if network.symbols.resolve(s.name) == "in" => Some(container),
-        _ => None,
-    })
+/// The symbols of `contains` and `in` in a network, so that the graph is built comparing
+/// symbols, not strings.
+#[derive(Clone, Copy)]
+struct Words {
+    contains: Option<Symbol>,
+    inside: Option<Symbol>,
+}
+
+impl Words {
+    fn of(network: &Network) -> Words {
+        Words {
+            contains: network.symbols.get("contains"),
+            inside: network.symbols.get("in"),
+        }
+    }
+
+    /// [`only_contents`].
+    fn only_contents(self, object: &Object) -> Option<&[Symbol]> {
+        match &*object.states {
+            [state] => match &state.relation {
+                Relation::Ingredients(items)
+                    if !items.is_empty() && Some(state.name) == self.contains =>
+                {
+                    Some(items)
+                }
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// [`single_content`].
+    fn single_content(self, object: &Object) -> Option<Symbol> {
+        match self.only_contents(object)? {
+            [x] => Some(*x),
+            _ => None,
+        }
+    }
+
+    /// The containers `U` of an object's `in [U]` states.
+    fn containers(self, object: &Object) -> impl Iterator<Item = Symbol> + '_ {
+        object.states.iter().filter_map(move |s| match s.relation {
+            Relation::Object(container) if Some(s.name) == self.inside => Some(container),
+            _ => None,
+        })
+    }
 }
 
 impl<'n> Problem<'n> {
     /// Builds the graph. `kitchen` are object ids in `network.objects` (intern kitchen items
-    /// into the network before calling). Linear in the size of the network.
+    /// into the network before calling). Linear in the size of the network; the units' steps
+    /// are built on all cores (each from its unit alone), in network order.
     pub fn new(network: &'n Network, kitchen: &[ObjectId]) -> Problem<'n> {
+        use rayon::prelude::*;
         let objects = network.objects.len();
-        let mut steps = Vec::with_capacity(network.units.len());
-        for (index, unit) in network.units.iter().enumerate() {
-            let mut needs: Vec<ObjectId> = unit.input_ids().collect();
-            needs.sort_unstable();
-            needs.dedup();
-            let needs = apply_container_rule(network, needs);
-            let mut makes: Vec<ObjectId> = unit.output_ids().collect();
-            makes.sort_unstable();
-            makes.dedup();
-            steps.push(Step {
-                unit: Some(index),
-                needs,
-                makes,
-                produces: Vec::new(),
-            });
-        }
+        let words = Words::of(network);
+        let mut steps: Vec<Step> = network
+            .units
+            .par_iter()
+            .enumerate()
+            .with_min_len(4_096)
+            .map(|(index, unit)| {
+                let mut needs: Vec<ObjectId> = unit.input_ids().collect();
+                needs.sort_unstable();
+                needs.dedup();
+                let needs = apply_container_rule(network, words, needs);
+                let mut makes: Vec<ObjectId> = unit.output_ids().collect();
+                makes.sort_unstable();
+                makes.dedup();
+                // A unit never counts as a way to make what it needs itself.
+                let produces = makes
+                    .iter()
+                    .copied()
+                    .filter(|o| needs.binary_search(o).is_err())
+                    .collect();
+                Step {
+                    unit: Some(index),
+                    needs,
+                    makes,
+                    produces,
+                }
+            })
+            .collect();
         // Aliases: every `x (…, in [U])` of the network makes `U (contains {x})`.
         let mut inside: FxHashMap<(Symbol, Symbol), Vec<ObjectId>> = FxHashMap::default();
         for (id, object) in network.objects.iter() {
-            for container in containers(network, object) {
+            for container in words.containers(object) {
                 inside
                     .entry((object.label, container))
                     .or_default()
@@ -119,41 +221,40 @@ impl<'n> Problem<'n> {
         }
         let mut from_kitchen = Vec::new();
         for (id, object) in network.objects.iter() {
-            let Some(x) = single_content(network, object) else {
+            let Some(x) = words.single_content(object) else {
                 continue;
             };
             for &content in inside.get(&(x, object.label)).into_iter().flatten() {
                 if present[content.0 as usize] {
                     from_kitchen.push(id);
                 }
+                // An alias needs its content, never what it makes (the two differ in label
+                // or states): it produces what it makes.
                 steps.push(Step {
                     unit: None,
                     needs: vec![content],
                     makes: vec![id],
-                    produces: Vec::new(),
+                    produces: if content == id { Vec::new() } else { vec![id] },
                 });
             }
         }
         for id in from_kitchen {
             present[id.0 as usize] = true;
         }
-        let mut producers = vec![Vec::new(); objects];
-        let mut consumers = vec![Vec::new(); objects];
-        for (index, step) in steps.iter_mut().enumerate() {
-            // A unit never counts as a way to make what it needs itself.
-            step.produces = step
-                .makes
-                .iter()
-                .copied()
-                .filter(|o| step.needs.binary_search(o).is_err())
-                .collect();
-            for &o in &step.produces {
-                producers[o.0 as usize].push(index as u32);
+        let producers = Lists::build(objects, |add| {
+            for (index, step) in steps.iter().enumerate() {
+                for &o in &step.produces {
+                    add(o.0 as usize, index as u32);
+                }
             }
-            for &o in &step.needs {
-                consumers[o.0 as usize].push(index as u32);
+        });
+        let consumers = Lists::build(objects, |add| {
+            for (index, step) in steps.iter().enumerate() {
+                for &o in &step.needs {
+                    add(o.0 as usize, index as u32);
+                }
             }
-        }
+        });
         Problem {
             network,
             steps,
@@ -161,7 +262,28 @@ impl<'n> Problem<'n> {
             consumers,
             kitchen: present,
             kitchen_items: kitchen.to_vec(),
+            objects_by_label: OnceLock::new(),
+            labels_by_lowercase: OnceLock::new(),
+            label_trie: OnceLock::new(),
         }
+    }
+
+    /// Every object of each label (built on first use).
+    pub(crate) fn objects_by_label(&self) -> &super::goals::ObjectsByLabel {
+        self.objects_by_label
+            .get_or_init(|| super::goals::ObjectsByLabel::new(self))
+    }
+
+    /// The labels of each lower-case spelling (built on first use).
+    pub(crate) fn labels_by_lowercase(&self) -> &super::goals::LabelsByLowercase {
+        self.labels_by_lowercase
+            .get_or_init(|| super::goals::LabelsByLowercase::new(self, self.objects_by_label()))
+    }
+
+    /// The trie of the labels of made objects (built on first use).
+    pub(crate) fn label_trie(&self) -> &super::goals::LabelTrie {
+        self.label_trie
+            .get_or_init(|| super::goals::LabelTrie::new(self, self.objects_by_label()))
     }
 
     pub fn in_kitchen(&self, object: ObjectId) -> bool {
@@ -182,23 +304,34 @@ impl<'n> Problem<'n> {
 /// Drops from `needs` each container `U (contains {x1,…,xn})` with no other state whose every
 /// `xi` is also needed as an object labelled `xi` in `[U]`: the unit describes it by its
 /// contents.
-fn apply_container_rule(network: &Network, needs: Vec<ObjectId>) -> Vec<ObjectId> {
-    let inside: FxHashSet<(Symbol, Symbol)> = needs
+fn apply_container_rule(network: &Network, words: Words, needs: Vec<ObjectId>) -> Vec<ObjectId> {
+    // Nothing to drop unless some need is a container of contents only.
+    if !needs
+        .iter()
+        .any(|&id| words.only_contents(network.object(id)).is_some())
+    {
+        return needs;
+    }
+    // (label, container) of every `label (…, in [container])` need, sorted for lookups.
+    let mut inside: Vec<(Symbol, Symbol)> = needs
         .iter()
         .flat_map(|&id| {
             let object = network.object(id);
-            containers(network, object).map(move |c| (object.label, c))
+            words.containers(object).map(move |c| (object.label, c))
         })
         .collect();
     if inside.is_empty() {
         return needs;
     }
+    inside.sort_unstable();
     needs
         .into_iter()
         .filter(|&id| {
             let object = network.object(id);
-            match only_contents(network, object) {
-                Some(items) => !items.iter().all(|x| inside.contains(&(*x, object.label))),
+            match words.only_contents(object) {
+                Some(items) => !items
+                    .iter()
+                    .all(|x| inside.binary_search(&(*x, object.label)).is_ok()),
                 None => true,
             }
         })
