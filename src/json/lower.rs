@@ -106,7 +106,7 @@ pub fn check_json(
     let linted = if synthetic.text.is_empty() {
         LintedFile::default()
     } else {
-        crate::lint::check_text(&synthetic, file, network, options, Some(&mut local))
+        crate::lint::check_text_in_parts(&synthetic, file, network, options, Some(&mut local))
     };
     for mut d in linted.diagnostics {
         if d.file == file {
@@ -161,7 +161,7 @@ pub fn check_json(
 /// Paths of the records of one shape.
 struct Places<'a> {
     shape: Shape,
-    positions: &'a Positions,
+    positions: &'a Positions<'a>,
     fallback: Span,
 }
 

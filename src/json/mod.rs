@@ -5,6 +5,7 @@ pub mod convert;
 pub mod lower;
 pub mod objects;
 pub mod positions;
+mod probe;
 pub mod records;
 
 pub use convert::{document_from_units, object_from_record, unit_record, units_from_document};
@@ -98,9 +99,9 @@ pub fn read_shape(
     network: &mut Network,
 ) -> Result<(Shape, JsonContent), Diagnostic> {
     let (text, _) = without_bom(&source.text);
-    let value: Value =
+    let probe: probe::Probe =
         serde_json::from_str(text).map_err(|e| error(&F801, source, file, &e, "invalid JSON"))?;
-    let Some(shape) = detect(&value) else {
+    let Some(shape) = probe.0 else {
         let span = first_char(source);
         return Err(
             Diagnostic::new(&F802, file, span, "JSON of no shape foon reads")

@@ -130,7 +130,7 @@ fn as_json_help(help: &str) -> String {
 /// F405 for each item that reads as the same object as an earlier one of the list.
 fn duplicates(
     records: &[ObjectRecord],
-    positions: &Positions,
+    positions: &Positions<'_>,
     document: Span,
     file: FileId,
     out: &mut Vec<Diagnostic>,
@@ -202,7 +202,7 @@ impl SpanMap {
 
 /// Writes list items as FOON text, keeping where every byte came from.
 struct Writer<'a> {
-    positions: &'a Positions,
+    positions: &'a Positions<'a>,
     json: &'a str,
     document: Span,
     text: String,

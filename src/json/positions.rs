@@ -1,79 +1,153 @@
 //! Where each value of a JSON document is: serde_json checks and reads the document but keeps
 //! no positions, so this scanner walks the (already valid) text once more and records the byte
-//! span of every value under its path (`units/0/inputs/1/label`). One pass with an explicit
-//! stack: no recursion, however deep the document nests.
+//! span of every value, found again by its path (`units/0/inputs/1/label`). One pass with an
+//! explicit stack: no recursion, however deep the document nests.
+//!
+//! The values are a tree of fixed-size nodes (their span, their key's place and their
+//! children's range in one shared list), not a map from path strings: a merged network of a
+//! million units has tens of millions of values, and a path string for each would cost more
+//! memory than the document. A lookup walks the path from the root: an array index is one step,
+//! an object key a scan of that object's members.
 
 use crate::source::Span;
-use rustc_hash::FxHashMap;
 
-/// The span of each value, by path. Keys are `/`-joined object keys and array indexes.
+/// The values of a document as a tree; see [`Positions::get`].
 #[derive(Debug, Default)]
-pub struct Positions {
-    spans: FxHashMap<Box<str>, Span>,
+pub struct Positions<'a> {
+    /// The document's text, for reading keys.
+    text: &'a str,
+    /// Where `text` starts in its source.
+    base: usize,
+    nodes: Vec<Node>,
+    /// The children of every container, each container's contiguous.
+    children: Vec<u32>,
 }
 
-impl Positions {
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    /// The value's span in `text` (quotes and brackets included).
+    start: u32,
+    end: u32,
+    /// Where its key's opening quote is in `text`, for a member of an object (else `u32::MAX`).
+    key: u32,
+    /// Its children: `children[first..first + count]`.
+    first: u32,
+    count: u32,
+}
+
+impl Positions<'_> {
+    /// The span of the value at `path` (`/`-joined object keys and array indexes; `""` is the
+    /// whole document). Of two members with the same key, the later.
     pub fn get(&self, path: &str) -> Option<Span> {
-        self.spans.get(path).copied()
+        let mut node = *self.nodes.first()?;
+        if !path.is_empty() {
+            for segment in path.split('/') {
+                node = self.child(&node, segment)?;
+            }
+        }
+        Some(Span::new(
+            self.base + node.start as usize,
+            self.base + node.end as usize,
+        ))
     }
 
     /// The span of the first of `paths` that exists.
     pub fn first(&self, paths: &[&str]) -> Option<Span> {
         paths.iter().find_map(|p| self.get(p))
     }
+
+    fn child(&self, node: &Node, segment: &str) -> Option<Node> {
+        let children = &self.children[node.first as usize..(node.first + node.count) as usize];
+        let b = self.text.as_bytes();
+        if b.get(node.start as usize) == Some(&b'[') {
+            // Indexes as written by `usize`'s Display only: `01` is no index.
+            let index: usize = segment.parse().ok()?;
+            if index.to_string() != segment {
+                return None;
+            }
+            return children.get(index).map(|&c| self.nodes[c as usize]);
+        }
+        children
+            .iter()
+            .rev()
+            .map(|&c| self.nodes[c as usize])
+            .find(|c| c.key != u32::MAX && key_is(b, c.key as usize, segment))
+    }
 }
 
-struct Container {
-    array: bool,
-    /// The next element's index (arrays).
-    index: usize,
-    /// The key of the member being read (objects).
-    key: String,
-    start: usize,
-    /// The length of `path` where this container's own path ends.
-    path_len: usize,
+/// Whether the JSON string at `at` (its opening quote) decodes to `wanted`.
+fn key_is(b: &[u8], at: usize, wanted: &str) -> bool {
+    let end = string_end(b, at);
+    let Some(raw) = b.get(at + 1..end.saturating_sub(1)) else {
+        return false;
+    };
+    if !raw.contains(&b'\\') {
+        return raw == wanted.as_bytes();
+    }
+    std::str::from_utf8(&b[at..end])
+        .ok()
+        .and_then(|r| serde_json::from_str::<String>(r).ok())
+        .is_some_and(|key| key == wanted)
+}
+
+/// A container being read.
+struct Open {
+    node: u32,
+    /// Where its children start in the pending list.
+    pending: usize,
 }
 
 /// Scans `text` (valid JSON; anything else gives partial positions, never a panic) whose first
 /// byte is at `base` in its source.
-pub fn locate(text: &str, base: usize) -> Positions {
+pub fn locate(text: &str, base: usize) -> Positions<'_> {
     let b = text.as_bytes();
-    let mut spans: FxHashMap<Box<str>, Span> = FxHashMap::default();
-    let mut stack: Vec<Container> = Vec::new();
-    let mut path = String::new();
+    let mut nodes: Vec<Node> = Vec::new();
+    let mut children: Vec<u32> = Vec::new();
+    // The children of the open containers, innermost last.
+    let mut pending: Vec<u32> = Vec::new();
+    let mut stack: Vec<Open> = Vec::new();
     let mut i = 0;
+    // The key of the value about to be read (u32::MAX: none).
+    let mut key = u32::MAX;
     let skip_ws = |i: &mut usize| {
         while b.get(*i).is_some_and(|c| c.is_ascii_whitespace()) {
             *i += 1;
         }
     };
-    // Reads a value at `i` whose path is `path`.
+    let mut add = |nodes: &mut Vec<Node>, pending: &mut Vec<u32>, start: usize, end: usize, key| {
+        let index = nodes.len() as u32;
+        nodes.push(Node {
+            start: start as u32,
+            end: end as u32,
+            key,
+            first: 0,
+            count: 0,
+        });
+        pending.push(index);
+        index
+    };
     'value: loop {
         skip_ws(&mut i);
         let Some(&c) = b.get(i) else { break };
         match c {
             b'{' | b'[' => {
-                stack.push(Container {
-                    array: c == b'[',
-                    index: 0,
-                    key: String::new(),
-                    start: i,
-                    path_len: path.len(),
+                // The end is set when it closes.
+                let node = add(&mut nodes, &mut pending, i, i + 1, key);
+                stack.push(Open {
+                    node,
+                    pending: pending.len(),
                 });
                 i += 1;
                 skip_ws(&mut i);
                 if b.get(i) == Some(&if c == b'[' { b']' } else { b'}' }) {
                     // Empty: closed below.
                 } else if c == b'[' {
-                    push_segment(&mut path, stack.len(), "0");
+                    key = u32::MAX;
                     continue 'value;
                 } else {
                     match read_key(b, &mut i) {
-                        Some(key) => {
-                            push_segment(&mut path, stack.len(), &key);
-                            if let Some(top) = stack.last_mut() {
-                                top.key = key;
-                            }
+                        Some(at) => {
+                            key = at as u32;
                             continue 'value;
                         }
                         None => break,
@@ -83,9 +157,7 @@ pub fn locate(text: &str, base: usize) -> Positions {
             b'"' => {
                 let start = i;
                 i = string_end(b, i);
-                if stack.len() <= MAX_DEPTH {
-                    spans.insert(path.as_str().into(), Span::new(base + start, base + i));
-                }
+                add(&mut nodes, &mut pending, start, i, key);
             }
             _ => {
                 let start = i;
@@ -95,63 +167,65 @@ pub fn locate(text: &str, base: usize) -> Positions {
                 {
                     i += 1;
                 }
-                if stack.len() <= MAX_DEPTH {
-                    spans.insert(path.as_str().into(), Span::new(base + start, base + i));
-                }
+                add(&mut nodes, &mut pending, start, i, key);
             }
         }
         // After a value: the next member, or the end of one or more containers.
         loop {
             skip_ws(&mut i);
-            let depth = stack.len();
-            let Some(top) = stack.last_mut() else {
+            let Some(top) = stack.last() else {
                 break 'value;
             };
-            path.truncate(top.path_len);
+            let array = b.get(nodes[top.node as usize].start as usize) == Some(&b'[');
             match b.get(i) {
                 Some(b',') => {
                     i += 1;
-                    if top.array {
-                        top.index += 1;
-                        let index = top.index.to_string();
-                        push_segment(&mut path, depth, &index);
+                    if array {
+                        key = u32::MAX;
                     } else {
                         skip_ws(&mut i);
-                        let Some(key) = read_key(b, &mut i) else {
+                        let Some(at) = read_key(b, &mut i) else {
                             break 'value;
                         };
-                        push_segment(&mut path, depth, &key);
-                        top.key = key;
+                        key = at as u32;
                     }
                     continue 'value;
                 }
                 Some(b']' | b'}') => {
                     i += 1;
-                    let start = top.start;
-                    stack.pop();
-                    if stack.len() <= MAX_DEPTH {
-                        spans.insert(path.as_str().into(), Span::new(base + start, base + i));
-                    }
+                    let Open {
+                        node,
+                        pending: from,
+                    } = stack.pop().expect("a container is open");
+                    let first = children.len() as u32;
+                    children.extend(pending.drain(from..));
+                    let n = &mut nodes[node as usize];
+                    n.end = i as u32;
+                    n.first = first;
+                    n.count = children.len() as u32 - first;
                 }
                 _ => break 'value,
             }
         }
     }
-    Positions { spans }
-}
-
-/// Values nested deeper than this are not recorded: foon's shapes need six levels, and a
-/// path per value of a deeply nested document would cost memory quadratic in its depth.
-const MAX_DEPTH: usize = 8;
-
-fn push_segment(path: &mut String, depth: usize, segment: &str) {
-    if depth > MAX_DEPTH {
-        return;
+    // Containers left open (broken text) keep the children read so far.
+    while let Some(Open {
+        node,
+        pending: from,
+    }) = stack.pop()
+    {
+        let first = children.len() as u32;
+        children.extend(pending.drain(from..));
+        let n = &mut nodes[node as usize];
+        n.first = first;
+        n.count = children.len() as u32 - first;
     }
-    if !path.is_empty() {
-        path.push('/');
+    Positions {
+        text,
+        base,
+        nodes,
+        children,
     }
-    path.push_str(segment);
 }
 
 /// The byte after the string that starts at `i`.
@@ -167,15 +241,14 @@ fn string_end(b: &[u8], mut i: usize) -> usize {
     b.len()
 }
 
-/// Reads `"key"` and the `:` after it; `i` ends at the value.
-fn read_key(b: &[u8], i: &mut usize) -> Option<String> {
+/// Reads `"key"` and the `:` after it, returning where the key's quote is; `i` ends at the
+/// value.
+fn read_key(b: &[u8], i: &mut usize) -> Option<usize> {
     if b.get(*i) != Some(&b'"') {
         return None;
     }
     let start = *i;
     *i = string_end(b, *i);
-    let raw = std::str::from_utf8(b.get(start..*i)?).ok()?;
-    let key: String = serde_json::from_str(raw).ok()?;
     while b.get(*i).is_some_and(|c| c.is_ascii_whitespace()) {
         *i += 1;
     }
@@ -183,7 +256,7 @@ fn read_key(b: &[u8], i: &mut usize) -> Option<String> {
         return None;
     }
     *i += 1;
-    Some(key)
+    Some(start)
 }
 
 #[cfg(test)]

@@ -205,6 +205,72 @@ pub fn check_text(
     }
 }
 
+/// [`check_text`] in parts ([`LintOptions::parts`]) on all cores, with the same result: each
+/// part is checked with a network of its own, absorbed into `network` in order, and the rules
+/// over the whole file are joined as [`lint_with`] joins them. For a large text that exists only
+/// in memory (the FOON text a JSON subgraph stands for), so that no syntax tree of all of it is
+/// ever alive.
+pub fn check_text_in_parts(
+    source: &Source,
+    file: FileId,
+    network: &mut Network,
+    options: &LintOptions,
+    vocabulary: Option<&mut vocabulary::Vocabulary>,
+) -> LintedFile {
+    use rayon::prelude::*;
+    let parts = options.parts(source);
+    if parts.len() <= 1 {
+        return check_text(source, file, network, options, vocabulary);
+    }
+    let counting = vocabulary.is_some();
+    let check = |part: &syntax::Part| {
+        let mut own = Network::new();
+        let mut words = vocabulary::Vocabulary::default();
+        let counted = counting.then_some(&mut words);
+        let checked = check_part(source, file, part, &mut own, options, counted);
+        (checked, own, words)
+    };
+    let mut checks = FileChecks::default();
+    let mut diagnostics = Vec::new();
+    let mut units = Vec::new();
+    let mut allows = Vec::new();
+    let mut words = vocabulary::Vocabulary::default();
+    // Batches of parts on rayon's threads, absorbed in order after each batch. Not
+    // `pipeline::map_in_order`: this runs inside a file's task of a run that is itself
+    // parallel, and a rayon thread blocked on a thread of its own would starve the pool.
+    let batch = 4 * rayon::current_num_threads().max(1);
+    for batch in parts.chunks(batch) {
+        let done: Vec<_> = batch.par_iter().map(check).collect();
+        for (mut part, own, part_words) in done {
+            let offset = network.units.len();
+            let arrived = network.absorb_objects(own);
+            network.units.extend(arrived);
+            units.extend(part.units.drain(..).map(|mut u| {
+                u.model = u.model.map(|m| m + offset);
+                u
+            }));
+            allows.append(&mut part.allows);
+            checks.add(file, &mut part, &mut diagnostics);
+            words.absorb(part_words);
+        }
+    }
+    if checks.needs_continuity() {
+        continuity_in_parts(source, file, options, &mut diagnostics);
+    }
+    let id_uses = checks.finish(file, &mut diagnostics);
+    // A motion typo is one finding per label and file, whichever parts it is used in.
+    motion_typos::join_parts(&mut diagnostics);
+    if let Some(vocabulary) = vocabulary {
+        vocabulary.absorb(words);
+    }
+    LintedFile {
+        diagnostics,
+        id_uses,
+        units,
+        allows,
+    }
+}
+
 /// What checking one part of a file yields: its diagnostics, its units, and what the rules
 /// over the whole file ([`FileChecks`]) need of it.
 #[derive(Debug, Default)]

@@ -1,0 +1,133 @@
+//! A JSON subgraph is checked as the FOON text it stands for, and a large one in parts of that
+//! text on all cores (`foon::lint::check_text_in_parts`). Cut into parts of any size, it gives
+//! what it gives whole: the same diagnostics at the same JSON positions, the same human and
+//! JSON reports, the same merged network.
+
+use codespan_reporting::term::termcolor::NoColor;
+use foon::lint::{LintOptions, LintReport};
+use foon::merge::MergeOptions;
+use foon::{FileId, Source, SourceDb};
+
+/// Parts larger than any file: the whole-text run.
+const WHOLE: usize = usize::MAX;
+
+fn options(bytes: usize) -> LintOptions {
+    LintOptions {
+        part_bytes: Some(bytes),
+        ..LintOptions::default()
+    }
+}
+
+fn rendered(db: &SourceDb, report: &LintReport) -> (String, String) {
+    let mut human = NoColor::new(Vec::new());
+    foon::output::human::write_diagnostics(&mut human, db, &report.diagnostics).unwrap();
+    let json = foon::output::json_report::to_string(db, &report.diagnostics, report.summary());
+    (String::from_utf8(human.into_inner()).unwrap(), json)
+}
+
+fn merged(db: &SourceDb, bytes: usize) -> String {
+    let options = MergeOptions {
+        skip_invalid: true,
+        lint: LintOptions {
+            skip_warning_only_rules: true,
+            ..options(bytes)
+        },
+        ..MergeOptions::default()
+    };
+    let merged = foon::merge::merge(db, &options).expect("merges");
+    format!(
+        "{}\n{:?}\n{:?}",
+        foon::merge::to_text(&merged, db, true),
+        merged.stats,
+        merged.diagnostics
+    )
+}
+
+/// The FOON text as foon's JSON subgraph document.
+fn as_json(name: &str, text: String) -> SourceDb {
+    let json = foon::convert::convert(&Source::new("in.txt", text), FileId(0), true)
+        .unwrap_or_else(|d| panic!("converts: {d:?}"));
+    let mut db = SourceDb::new();
+    db.add(Source::new(name, json));
+    db
+}
+
+fn assert_same_in_parts(db: &SourceDb, sizes: &[usize]) {
+    let whole = foon::lint::lint_with(db, &options(WHOLE));
+    let whole_text = rendered(db, &whole);
+    let whole_merge = merged(db, WHOLE);
+    for &size in sizes {
+        let report = foon::lint::lint_with(db, &options(size));
+        assert_eq!(
+            report.diagnostics, whole.diagnostics,
+            "parts of {size} bytes"
+        );
+        let text = rendered(db, &report);
+        assert!(text.0 == whole_text.0, "human report, parts of {size}");
+        assert!(text.1 == whole_text.1, "JSON report, parts of {size}");
+        assert!(merged(db, size) == whole_merge, "merge, parts of {size}");
+    }
+}
+
+#[test]
+fn a_large_json_subgraph_lints_and_merges_the_same_in_parts() {
+    // A synthetic network (its repeats are F503 across parts) with the findings that are
+    // joined over a file: the same step with other outputs, a pair inside each other, an
+    // upper-case label used again and again, a motion typo used in many parts.
+    let mut text = foon::synthetic::generate(2_000, 11);
+    let pieces = [
+        "O\tegg\nS\twhole\nM\tcrack\nO\tegg\nS\tcracked\n//\n",
+        "O\tlid\nS\ton\t[pot]\nO\tpot\nS\tin\t[lid]\nM\tcover\nO\tpot\nS\tcovered\n//\n",
+        "O\tBLT sandwich\nM\teat\nO\tBLT sandwich\nS\teaten\n//\n",
+        "O\tegg\nS\twhole\nM\tcrack\nO\tegg\nS\tbroken\n//\n",
+        "O\twater\nS\tin\t[cup]\nM\tpoor\nO\twater\nS\tin\t[pot]\n//\n",
+    ];
+    for round in 0..12 {
+        for (k, piece) in pieces.iter().enumerate() {
+            if round == 0 || k != 3 {
+                text.push_str(piece);
+            }
+        }
+        text.push_str(&foon::synthetic::generate(20, round));
+    }
+    let db = as_json("network.json", text);
+    let whole = foon::lint::lint_with(&db, &options(WHOLE));
+    let count = |code: &str| {
+        whole
+            .diagnostics
+            .iter()
+            .filter(|d| d.code() == code)
+            .count()
+    };
+    for code in ["F412", "F504", "F703", "F962"] {
+        assert_eq!(count(code), 1, "{code} once in the whole file");
+    }
+    assert!(count("F503") > 100);
+    // Parts of the text the JSON stands for: many of them.
+    assert_same_in_parts(&db, &[100, 4_096, 65_536]);
+}
+
+#[test]
+fn the_public_corpus_json_lints_the_same_in_parts() {
+    let Some(root) = std::env::var_os("FOON_CORPUS") else {
+        eprintln!("FOON_CORPUS is not set: the corpus JSON part test is skipped");
+        return;
+    };
+    let mut db = SourceDb::new();
+    for entry in walkdir::WalkDir::new(root).sort_by_file_name() {
+        let entry = entry.unwrap();
+        if entry.path().extension().is_some_and(|e| e == "json") {
+            let text = std::fs::read_to_string(entry.path()).unwrap();
+            db.add(Source::new(entry.path().display().to_string(), text));
+        }
+    }
+    assert!(!db.is_empty(), "the corpus has JSON files");
+    let whole = foon::lint::lint_with(&db, &options(WHOLE));
+    for size in [100, 4_096] {
+        let report = foon::lint::lint_with(&db, &options(size));
+        assert_eq!(
+            report.diagnostics, whole.diagnostics,
+            "parts of {size} bytes"
+        );
+    }
+}
