@@ -114,7 +114,7 @@ pub fn locate(text: &str, base: usize) -> Positions<'_> {
             *i += 1;
         }
     };
-    let mut add = |nodes: &mut Vec<Node>, pending: &mut Vec<u32>, start: usize, end: usize, key| {
+    let add = |nodes: &mut Vec<Node>, pending: &mut Vec<u32>, start: usize, end: usize, key| {
         let index = nodes.len() as u32;
         nodes.push(Node {
             start: start as u32,
