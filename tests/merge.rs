@@ -503,3 +503,29 @@ fn notes_are_summarised_unless_verbose() {
     assert_eq!(listed.matches("note[F951]").count(), 3, "{listed}");
     assert!(!listed.contains("more notes like"), "{listed}");
 }
+
+#[test]
+fn an_output_named_json_is_json_unless_the_format_says_otherwise() {
+    let dir = tempfile::tempdir().unwrap();
+    let named = dir.path().join("network.JSON");
+    let out = named.to_str().unwrap();
+    let (_, stderr, code) = merge(&["subgraphs", "-o", out]);
+    assert_eq!(code, 0, "{stderr}");
+    let written = std::fs::read_to_string(&named).unwrap();
+    let document: serde_json::Value = serde_json::from_str(&written).expect("JSON");
+    assert_eq!(document["format"], "foon-subgraph");
+    // It reads back as the network it is.
+    let lint = foon().args(["lint", out]).output().unwrap();
+    assert_eq!(
+        lint.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&lint.stdout)
+    );
+    let (_, stderr, code) = merge(&["subgraphs", "--format", "txt", "-o", out]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(std::fs::read_to_string(&named).unwrap().starts_with("//\n"));
+    let text = dir.path().join("network.txt");
+    merge(&["subgraphs", "-o", text.to_str().unwrap()]);
+    assert!(std::fs::read_to_string(&text).unwrap().starts_with("//\n"));
+}

@@ -21,8 +21,9 @@ pub struct MergeArgs {
     /// one in place (keeping its links).
     #[arg(long)]
     pub force: bool,
-    #[arg(long, value_enum, default_value_t = Dialect::Txt)]
-    pub format: Dialect,
+    /// The network's format [default: json when -o names a `.json` file, else txt].
+    #[arg(long, value_enum)]
+    pub format: Option<Dialect>,
     /// 3: labels and states with ingredients; 2: ingredients ignored; 1: labels only.
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(1..=3))]
     pub level: u8,
@@ -39,6 +40,23 @@ pub struct MergeArgs {
     /// and a count of the rest.
     #[arg(long)]
     pub verbose: bool,
+}
+
+impl MergeArgs {
+    /// `--format`, else what the output's name says: a network written to `net.json` is
+    /// JSON (writing FOON text there would make a file every reader refuses).
+    pub fn dialect(&self) -> Dialect {
+        let named_json = self
+            .output
+            .as_deref()
+            .and_then(std::path::Path::extension)
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+        self.format.unwrap_or(if named_json {
+            Dialect::Json
+        } else {
+            Dialect::Txt
+        })
+    }
 }
 
 /// Merge's own findings, shown in full; other lint warnings only as a count (that is
@@ -115,7 +133,7 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
             console,
             args.output.as_deref(),
             write_options,
-            |out| match args.format {
+            |out| match args.dialect() {
                 Dialect::Txt => crate::merge::write_text(merged, &db, provenance, out),
                 Dialect::Json => crate::merge::write_json(merged, &db, provenance, out),
             },

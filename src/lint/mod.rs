@@ -887,8 +887,10 @@ mod tests {
         let starts = source.line_starts();
         let first = source.line_index(span.start as usize);
         let last = source.line_index((span.end as usize).max(span.start as usize + 1) - 1);
-        let end = starts.get(last + 1).copied().unwrap_or(source.text.len());
-        Span::new(starts[first], end)
+        let end = starts
+            .get(last + 1)
+            .map_or(source.text.len(), |&end| end as usize);
+        Span::new(starts[first] as usize, end)
     }
 
     #[test]
