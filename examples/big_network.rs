@@ -8,11 +8,12 @@
 //! FOON_CORPUS=../shared/corpus cargo run --release --example big_network -- SCRATCH_DIR [ROWS]
 //! ```
 //!
-//! ROWS picks rows by name (`lint,merge,plan,concat,cut,growth,huge,motions,goals,all-algorithms`,
-//! or `all` for every row; default every row but `huge`, the 1 GB file, and `all-algorithms`,
-//! `plan --algorithm all` on 1.5M units). The network is `course/FOON.txt` copied 421 times
-//! (1,000,717 units, 289 MB), each object label of copy k, in `O` lines and in `[..]` and `{..}`
-//! values, followed by ` c{k}`, so the vocabulary grows with the network as real data's does.
+//! ROWS picks rows by name (`lint,merge,plan,concat,cut,growth,huge,motions,goals,
+//! all-algorithms,json`, or `all` for every row; default every row but `huge`, the 1 GB file,
+//! `all-algorithms`, `plan --algorithm all` on 1.5M units, and `json`, the network as a 1.5 GB
+//! JSON document). The network is `course/FOON.txt` copied 421 times (1,000,717 units,
+//! 289 MB), each object label of copy k, in `O` lines and in `[..]` and `{..}` values, followed
+//! by ` c{k}`, so the vocabulary grows with the network as real data's does.
 //! Each command runs three times (`BIG_NETWORK_RUNS=N` for another count); the figures are
 //! the fastest run and its peak memory, and the ratios to the floor of wall and of CPU time.
 
@@ -310,6 +311,44 @@ fn main() {
             path(&plan_dir),
         ]);
         println!("{}", run.row("plan --goals, 10,000 unknown goals", None));
+    }
+    if wants("json") {
+        // The same network as foon's JSON document (about 5x the text): written, linted and
+        // planned on.
+        let json = dir.join("merged.json");
+        let run = bench.foon(&["merge", "--skip-invalid", path(&net), "-o", path(&json)]);
+        let size = std::fs::metadata(&json).expect("json").len();
+        println!(
+            "{}",
+            run.row(
+                &format!("foon merge NET -o OUT.json ({:.2} GB)", size as f64 / 1e9),
+                Some(&floor)
+            )
+        );
+        let run = bench.foon(&["lint", path(&json)]);
+        println!("{}", run.row("foon lint OUT.json", Some(&floor)));
+        let kitchen = dir.join("kitchen.json");
+        std::fs::write(&kitchen, course_kitchen(&corpus, 0)).expect("kitchen");
+        let goal = dir.join("goal.json");
+        let goals = suffixed_records(&corpus.join("course/goal_nodes.json"), 0);
+        std::fs::write(&goal, serde_json::to_string(&goals[..1]).expect("json")).expect("goal");
+        let plan_dir = dir.join("json-plans");
+        let _ = std::fs::remove_dir_all(&plan_dir);
+        let run = bench.foon(&[
+            "plan",
+            "--network",
+            path(&json),
+            "--kitchen",
+            path(&kitchen),
+            "--goals",
+            path(&goal),
+            "-o",
+            path(&plan_dir),
+        ]);
+        println!(
+            "{}",
+            run.row("foon plan --network OUT.json, one goal", Some(&floor))
+        );
     }
 }
 
