@@ -47,6 +47,10 @@ fn field() -> impl Strategy<Value = Vec<u8>> {
         Just(&b"{egg,milk}"[..]),
         Just(&b"{egg, milk}"[..]),
         Just(&b"{,egg,,milk,}"[..]),
+        // Unicode whitespace at an item's ends: trimmed as `str::trim` trims.
+        Just("{\u{a0}egg,milk\u{2003}}".as_bytes()),
+        Just("[\u{3000}mug]".as_bytes()),
+        Just("{é,\u{a0}}".as_bytes()),
         Just(&b"{mug]"[..]),
         Just(&b"[mug}"[..]),
         Just(&b"[a,b]"[..]),

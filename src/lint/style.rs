@@ -159,6 +159,22 @@ fn check_case<'a>(
         },
         _ => return,
     };
+    // Nearly every line has no upper-case or non-ASCII byte from its first label on: one
+    // branch-free pass over those bytes spares looking at each label.
+    let Some(from) = first.or(value.first().copied()) else {
+        return;
+    };
+    let rest = input
+        .source
+        .text
+        .as_bytes()
+        .get(from.start as usize..line.span.end as usize)
+        .unwrap_or(&[]);
+    if !rest.iter().fold(false, |found, &b| {
+        found | b.is_ascii_uppercase() | !b.is_ascii()
+    }) {
+        return;
+    }
     let upper = |span: &Span| {
         let text = input.text(*span);
         // One pass over the bytes: ASCII text (nearly all) needs no decoding; from the first

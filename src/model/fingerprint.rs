@@ -6,15 +6,24 @@
 //! by label and state set) always get equal fingerprints. Unequal units get equal ones only by
 //! a collision of XXH3-128, about n²/2¹²⁹ for n units: 3·10⁻²⁷ for a million.
 
+use super::interner::Symbol;
 use super::network::Network;
 use super::object::{ObjectId, Relation};
 use super::unit::FunctionalUnit;
-use xxhash_rust::xxh3::{Xxh3, xxh3_128};
+use smallvec::SmallVec;
+use xxhash_rust::xxh3::xxh3_128;
 
-/// Fingerprints the units of one network, each object's fingerprint computed once.
+/// The bytes one fingerprint is taken of: a few 16-byte prints, on the stack. One call of
+/// XXH3 over them costs a fraction of feeding a streaming hasher piece by piece.
+type Buffer = SmallVec<[u8; 256]>;
+
+/// Fingerprints the units of one network, each object's and each symbol's fingerprint computed
+/// once.
 pub struct Fingerprinter<'a> {
     network: &'a Network,
     objects: Vec<Option<u128>>,
+    /// [`label_print`] of each symbol, by symbol.
+    symbols: Vec<Option<u128>>,
 }
 
 impl<'a> Fingerprinter<'a> {
@@ -22,46 +31,52 @@ impl<'a> Fingerprinter<'a> {
         Fingerprinter {
             network,
             objects: vec![None; network.objects.len()],
+            symbols: vec![None; network.symbols.len()],
         }
+    }
+
+    /// [`label_print`] of a symbol's text.
+    fn symbol(&mut self, symbol: Symbol) -> u128 {
+        let slot = &mut self.symbols[symbol.0 as usize];
+        *slot.get_or_insert_with(|| label_print(self.network.symbols.resolve(symbol)))
     }
 
     /// The fingerprint of a unit's key ([`FunctionalUnit::key`]).
     pub fn unit(&mut self, unit: &FunctionalUnit) -> u128 {
-        let mut inputs: smallvec::SmallVec<[u128; 8]> =
-            unit.input_ids().map(|o| self.object(o)).collect();
-        let mut outputs: smallvec::SmallVec<[u128; 8]> =
-            unit.output_ids().map(|o| self.object(o)).collect();
-        // Multisets: sorted by fingerprint, as the key sorts by id.
+        let (inputs, outputs) = self.sides(unit);
+        let mut bytes = Buffer::new();
+        bytes.extend_from_slice(&self.symbol(unit.motion.label).to_le_bytes());
+        bytes.extend_from_slice(&(inputs.len() as u64).to_le_bytes());
+        for part in inputs.iter().chain(&outputs) {
+            bytes.extend_from_slice(&part.to_le_bytes());
+        }
+        xxh3_128(&bytes)
+    }
+
+    /// The fingerprints of a unit's inputs and of its outputs, each side sorted (multisets:
+    /// sorted by fingerprint, as the key sorts by id).
+    fn sides(&mut self, unit: &FunctionalUnit) -> (SmallVec<[u128; 8]>, SmallVec<[u128; 8]>) {
+        let mut inputs: SmallVec<[u128; 8]> = unit.input_ids().map(|o| self.object(o)).collect();
+        let mut outputs: SmallVec<[u128; 8]> = unit.output_ids().map(|o| self.object(o)).collect();
         inputs.sort_unstable();
         outputs.sort_unstable();
-        let mut hasher = Xxh3::new();
-        hash_text(&mut hasher, self.network.symbols.resolve(unit.motion.label));
-        hasher.update(&(inputs.len() as u64).to_le_bytes());
-        for part in inputs.iter().chain(&outputs) {
-            hasher.update(&part.to_le_bytes());
-        }
-        hasher.digest128()
+        (inputs, outputs)
     }
 
     /// The fingerprints of a unit's step (its motion and its inputs as a multiset) and of its
     /// outputs (a multiset): two units with the same step and other outputs conflict (F504).
     pub fn step(&mut self, unit: &FunctionalUnit) -> (u128, u128) {
-        let mut inputs: smallvec::SmallVec<[u128; 8]> =
-            unit.input_ids().map(|o| self.object(o)).collect();
-        let mut outputs: smallvec::SmallVec<[u128; 8]> =
-            unit.output_ids().map(|o| self.object(o)).collect();
-        inputs.sort_unstable();
-        outputs.sort_unstable();
-        let mut step = Xxh3::new();
-        hash_text(&mut step, self.network.symbols.resolve(unit.motion.label));
+        let (inputs, outputs) = self.sides(unit);
+        let mut step = Buffer::new();
+        step.extend_from_slice(&self.symbol(unit.motion.label).to_le_bytes());
         for part in &inputs {
-            step.update(&part.to_le_bytes());
+            step.extend_from_slice(&part.to_le_bytes());
         }
-        let mut made = Xxh3::new();
+        let mut made = Buffer::new();
         for part in &outputs {
-            made.update(&part.to_le_bytes());
+            made.extend_from_slice(&part.to_le_bytes());
         }
-        (step.digest128(), made.digest128())
+        (xxh3_128(&step), xxh3_128(&made))
     }
 
     /// An object's fingerprint: its label and its state set (states sorted by fingerprint, so
@@ -71,48 +86,40 @@ impl<'a> Fingerprinter<'a> {
             return known;
         }
         let states = self.states(id);
-        let print = object_print(
-            self.network.symbols.resolve(self.network.object(id).label),
-            states.iter().map(|&(print, _)| print),
-        );
+        let label = self.symbol(self.network.object(id).label);
+        let print = prints_print(label, states.iter().map(|&(print, _)| print));
         self.objects[id.0 as usize] = Some(print);
         print
     }
 
     /// The fingerprint of each state of an object with the state's index among its states,
     /// sorted by fingerprint.
-    pub fn states(&self, id: ObjectId) -> smallvec::SmallVec<[(u128, usize); 8]> {
-        let symbols = &self.network.symbols;
-        let object = self.network.object(id);
-        let mut states: smallvec::SmallVec<[(u128, usize); 8]> = object
-            .states
-            .iter()
-            .enumerate()
-            .map(|(index, state)| {
-                let mut hasher = Xxh3::new();
-                hash_text(&mut hasher, symbols.resolve(state.name));
-                match &state.relation {
-                    Relation::None => hasher.update(&[0]),
-                    Relation::Object(o) => {
-                        hasher.update(&[1]);
-                        hash_text(&mut hasher, symbols.resolve(*o));
-                    }
-                    Relation::Ingredients(items) => {
-                        hasher.update(&[2]);
-                        // A set: sorted by each item's hash, not by symbol number.
-                        let mut items: smallvec::SmallVec<[u128; 8]> = items
-                            .iter()
-                            .map(|&i| xxh3_128(symbols.resolve(i).as_bytes()))
-                            .collect();
-                        items.sort_unstable();
-                        for item in items {
-                            hasher.update(&item.to_le_bytes());
-                        }
+    pub fn states(&mut self, id: ObjectId) -> SmallVec<[(u128, usize); 8]> {
+        let network = self.network;
+        let object = network.object(id);
+        let mut states: SmallVec<[(u128, usize); 8]> = SmallVec::new();
+        for (index, state) in object.states.iter().enumerate() {
+            let mut bytes = Buffer::new();
+            bytes.extend_from_slice(&self.symbol(state.name).to_le_bytes());
+            match &state.relation {
+                Relation::None => bytes.push(0),
+                Relation::Object(o) => {
+                    bytes.push(1);
+                    bytes.extend_from_slice(&self.symbol(*o).to_le_bytes());
+                }
+                Relation::Ingredients(items) => {
+                    bytes.push(2);
+                    // A set: sorted by each item's print, not by symbol number.
+                    let mut items: SmallVec<[u128; 8]> =
+                        items.iter().map(|&i| self.symbol(i)).collect();
+                    items.sort_unstable();
+                    for item in items {
+                        bytes.extend_from_slice(&item.to_le_bytes());
                     }
                 }
-                (hasher.digest128(), index)
-            })
-            .collect();
+            }
+            states.push((xxh3_128(&bytes), index));
+        }
         states.sort_unstable();
         states
     }
@@ -122,21 +129,21 @@ impl<'a> Fingerprinter<'a> {
 /// order): the one [`Fingerprinter::object`] gives, also for an object that is not interned
 /// (an object with one state left out, for F505).
 pub fn object_print(label: &str, states: impl Iterator<Item = u128>) -> u128 {
-    let mut hasher = Xxh3::new();
-    hash_text(&mut hasher, label);
-    for state in states {
-        hasher.update(&state.to_le_bytes());
-    }
-    hasher.digest128()
+    prints_print(label_print(label), states)
 }
 
-/// The fingerprint of a label's text: the same label in every part of a file.
+/// [`object_print`] from the label's print.
+fn prints_print(label: u128, states: impl Iterator<Item = u128>) -> u128 {
+    let mut bytes = Buffer::new();
+    bytes.extend_from_slice(&label.to_le_bytes());
+    for state in states {
+        bytes.extend_from_slice(&state.to_le_bytes());
+    }
+    xxh3_128(&bytes)
+}
+
+/// The fingerprint of a label's text: the same label in every part of a file. Every other
+/// fingerprint is taken of these (16 bytes each, so `ab`+`c` and `a`+`bc` differ).
 pub fn label_print(label: &str) -> u128 {
     xxh3_128(label.as_bytes())
-}
-
-/// A text and its length, so that `ab`+`c` and `a`+`bc` differ.
-fn hash_text(hasher: &mut Xxh3, text: &str) {
-    hasher.update(&(text.len() as u64).to_le_bytes());
-    hasher.update(text.as_bytes());
 }

@@ -23,28 +23,38 @@ impl Parser<'_> {
             return None;
         }
         let inner = &text[1..text.len() - 1];
-        if inner
-            .bytes()
-            .any(|b| matches!(b, b'[' | b']' | b'{' | b'}'))
-        {
-            return None;
+        // One pass over the bytes: no bracket inside, and where the commas are.
+        let mut commas: SmallVec<[usize; 8]> = SmallVec::new();
+        for (i, &b) in inner.as_bytes().iter().enumerate() {
+            match b {
+                b'[' | b']' | b'{' | b'}' => return None,
+                b',' => commas.push(i),
+                _ => {}
+            }
         }
-        let trimmed = |piece: &str, offset: usize| {
-            let item = piece.trim();
-            let lead = piece.len() - piece.trim_start().len();
-            (!item.is_empty()).then(|| span.sub(offset + lead, offset + lead + item.len()))
+        // An item's span without the whitespace around it (`None` if it is all whitespace).
+        // Most items start and end with a plain ASCII letter: nothing to trim, nothing decoded.
+        let trimmed = |start: usize, end: usize| {
+            let piece = &inner[start..end];
+            let plain = |b: u8| b.is_ascii() && !b.is_ascii_whitespace() && b != 0x0b;
+            let bytes = piece.as_bytes();
+            let (item, lead) = match (bytes.first(), bytes.last()) {
+                (Some(&first), Some(&last)) if plain(first) && plain(last) => (piece, 0),
+                _ => (piece.trim(), piece.len() - piece.trim_start().len()),
+            };
+            (!item.is_empty()).then(|| span.sub(1 + start + lead, 1 + start + lead + item.len()))
         };
         match (bytes[0], bytes[bytes.len() - 1]) {
-            (b'[', b']') if !inner.contains(',') => Some(StateValue::Object {
+            (b'[', b']') if commas.is_empty() => Some(StateValue::Object {
                 span,
-                inner: trimmed(inner, 1)?,
+                inner: trimmed(0, inner.len())?,
             }),
             (b'{', b'}') => {
                 let mut items: SmallVec<[Span; 8]> = SmallVec::new();
-                let mut offset = 1;
-                for piece in inner.split(',') {
-                    items.push(trimmed(piece, offset)?);
-                    offset += piece.len() + 1;
+                let mut start = 0;
+                for end in commas.iter().copied().chain([inner.len()]) {
+                    items.push(trimmed(start, end)?);
+                    start = end + 1;
                 }
                 let items = self.push_spans(&items);
                 Some(StateValue::Ingredients { span, items })
