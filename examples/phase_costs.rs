@@ -81,7 +81,7 @@ fn main() {
     });
     let vocab = best(runs, || {
         let mut v = foon::lint::vocabulary::Vocabulary::default();
-        v.count_file(&input);
+        v.count_file(&input, None);
         std::hint::black_box(v);
     });
     let mut dropped = Duration::MAX;

@@ -335,7 +335,15 @@ pub fn check_part(
     let notation = part
         .notation
         .unwrap_or_else(|| syntax::clock::Notation::of(&parsed.file));
-    let units = crate::model::lower_file_in(&parsed.file, source, file, network, notation);
+    let mut written = crate::model::WrittenSymbols::default();
+    let units = crate::model::lower_file_recording(
+        &parsed.file,
+        source,
+        file,
+        network,
+        notation,
+        vocabulary.is_some().then_some(&mut written),
+    );
     let mut diagnostics = parsed.diagnostics;
     let input = FileInput {
         file,
@@ -373,7 +381,7 @@ pub fn check_part(
         motions::check(&input, rates, &mut diagnostics);
     }
     if let Some(vocabulary) = vocabulary {
-        vocabulary.count_file(&input);
+        vocabulary.count_file(&input, Some(&written));
     }
     let repeated_lists = repeated_lists(&parsed.file, source, &diagnostics);
     let allows = allow::collect(&parsed.file, source, part.bytes.start != 0);

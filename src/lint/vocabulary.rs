@@ -14,6 +14,7 @@
 
 use super::FileInput;
 use crate::diagnostic::{Diagnostic, Edit, Fix};
+use crate::model::{Symbol, WrittenSymbols};
 use crate::rule::declare_rule;
 use crate::source::{FileId, Span};
 use crate::syntax::ast::{LineKind, StateValue};
@@ -33,6 +34,82 @@ impl Kind {
             Kind::Object => "object",
             Kind::State => "state",
             Kind::Motion => "motion",
+        }
+    }
+}
+
+/// The uses of each label in one file, gathered by symbol ([`Vocabulary::count_file`]).
+struct FileCounts<'a> {
+    input: &'a FileInput<'a>,
+    /// Per kind, by symbol: 1 + the index in `entries` of the symbol's label.
+    by_symbol: [Vec<u32>; 3],
+    /// Per kind, labels without a symbol (not interned by lowering, nor in the network), by
+    /// their text: the index in `entries`.
+    by_text: FxHashMap<(Kind, &'a str), u32>,
+    /// Each label's uses, in the order the labels were first seen.
+    entries: Vec<LabelUses<'a>>,
+}
+
+/// One label's uses in one file, as [`FileCounts`] gathers them.
+struct LabelUses<'a> {
+    kind: Kind,
+    label: &'a str,
+    count: usize,
+    places: smallvec::SmallVec<[Span; PLACES]>,
+}
+
+impl<'a> FileCounts<'a> {
+    fn new(input: &'a FileInput<'a>) -> FileCounts<'a> {
+        let symbols = input.network.symbols.len();
+        FileCounts {
+            input,
+            by_symbol: std::array::from_fn(|_| vec![0; symbols]),
+            by_text: FxHashMap::default(),
+            entries: Vec::new(),
+        }
+    }
+
+    /// One use of the label written at `span`, whose symbol is `symbol` when known.
+    fn add(&mut self, kind: Kind, symbol: Symbol, span: Span) {
+        let symbol = match symbol {
+            Symbol::NONE => self.input.network.symbols.get(self.input.text(span)),
+            known => Some(known),
+        };
+        let index = match symbol {
+            Some(symbol) => {
+                let slot = &mut self.by_symbol[kind as usize][symbol.0 as usize];
+                if *slot == 0 {
+                    self.entries
+                        .push(LabelUses::new(kind, self.input.text(span)));
+                    *slot = self.entries.len() as u32;
+                }
+                *slot as usize - 1
+            }
+            None => {
+                let text = self.input.text(span);
+                let next = self.entries.len() as u32;
+                let index = *self.by_text.entry((kind, text)).or_insert(next);
+                if index == next {
+                    self.entries.push(LabelUses::new(kind, text));
+                }
+                index as usize
+            }
+        };
+        let uses = &mut self.entries[index];
+        uses.count += 1;
+        if uses.places.len() < PLACES {
+            uses.places.push(span);
+        }
+    }
+}
+
+impl<'a> LabelUses<'a> {
+    fn new(kind: Kind, label: &'a str) -> LabelUses<'a> {
+        LabelUses {
+            kind,
+            label,
+            count: 0,
+            places: smallvec::SmallVec::new(),
         }
     }
 }
@@ -154,33 +231,42 @@ impl Vocabulary {
         self.videos.extend(other.videos.iter().copied());
     }
 
-    pub fn count_file(&mut self, input: &FileInput) {
+    /// Counts the labels of one file (or part of one). `written` holds the symbols lowering
+    /// interned where the labels are written: each use is then counted by its symbol, and
+    /// only each distinct label is looked up by its text, once.
+    pub fn count_file(&mut self, input: &FileInput, written: Option<&WrittenSymbols>) {
         if super::continuity::is_one_video(input) {
             self.videos.insert(input.file);
         }
-        for line in &input.syntax.lines {
+        let empty = WrittenSymbols::default();
+        let written = written.unwrap_or(&empty);
+        let at = |list: &[Symbol], i: usize| list.get(i).copied().unwrap_or(Symbol::NONE);
+        let mut counts = FileCounts::new(input);
+        for (index, line) in input.syntax.lines.iter().enumerate() {
             match &line.kind {
                 LineKind::Object(o) => {
                     if let Some(label) = o.label {
-                        self.add(Kind::Object, input.text(label), input.file, label);
+                        counts.add(Kind::Object, at(&written.line, index), label);
                     }
                 }
                 LineKind::Motion(m) => {
                     if let Some(label) = input.syntax.motion(*m).label {
-                        self.add(Kind::Motion, input.text(label), input.file, label);
+                        counts.add(Kind::Motion, at(&written.line, index), label);
                     }
                 }
                 LineKind::State(s) => {
                     if let Some(name) = s.name {
-                        self.add(Kind::State, input.text(name), input.file, name);
+                        counts.add(Kind::State, at(&written.line, index), name);
                     }
                     match &s.value {
                         Some(StateValue::Object { inner, .. }) => {
-                            self.add(Kind::Object, input.text(*inner), input.file, *inner)
+                            counts.add(Kind::Object, at(&written.inner, index), *inner)
                         }
                         Some(StateValue::Ingredients { items, .. }) => {
-                            for &item in input.syntax.spans(*items) {
-                                self.add(Kind::Object, input.text(item), input.file, item);
+                            let spans = input.syntax.spans(*items);
+                            for (k, &item) in spans.iter().enumerate() {
+                                let symbol = at(&written.spans, items.start as usize + k);
+                                counts.add(Kind::Object, symbol, item);
                             }
                         }
                         _ => {}
@@ -188,6 +274,32 @@ impl Vocabulary {
                 }
                 _ => {}
             }
+        }
+        for uses in counts.entries {
+            let file_uses = FileUses {
+                file: input.file,
+                count: uses.count,
+                places: uses.places.into_vec(),
+            };
+            self.add_uses(uses.kind, uses.label, file_uses);
+        }
+    }
+
+    /// [`Vocabulary::add`] of all the uses of one label in one file at once.
+    fn add_uses(&mut self, kind: Kind, label: &str, uses: FileUses) {
+        let map = &mut self.labels[kind as usize];
+        let entry = match map.get_mut(label) {
+            Some(entry) => entry,
+            None => map.entry(label.into()).or_default(),
+        };
+        entry.count += uses.count;
+        match entry.files.last_mut() {
+            Some(last) if last.file == uses.file => {
+                last.count += uses.count;
+                let room = PLACES.saturating_sub(last.places.len());
+                last.places.extend(uses.places.into_iter().take(room));
+            }
+            _ => entry.files.push(uses),
         }
     }
 

@@ -13,6 +13,11 @@ use std::hash::BuildHasher;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Symbol(pub u32);
 
+impl Symbol {
+    /// No symbol: a marker in tables indexed by place (never returned by an interner).
+    pub const NONE: Symbol = Symbol(u32::MAX);
+}
+
 #[derive(Clone)]
 pub struct Interner {
     /// Each symbol with 32 bits of its string's hash.

@@ -1,5 +1,6 @@
 //! Lowering: from the syntax tree of one file to model units in a [`Network`].
 
+use super::interner::Symbol;
 use super::network::Network;
 use super::object::{ObjectId, State};
 use super::unit::*;
@@ -27,12 +28,34 @@ pub fn lower_file_in(
     network: &mut Network,
     notation: crate::syntax::clock::Notation,
 ) -> Vec<Option<usize>> {
+    lower_file_recording(file, source, file_id, network, notation, None)
+}
+
+/// [`lower_file_in`], noting in `written` the symbol of each label it interns where the label
+/// is written, for a later pass over the lines that would otherwise hash each label again.
+pub fn lower_file_recording(
+    file: &SyntaxFile,
+    source: &Source,
+    file_id: FileId,
+    network: &mut Network,
+    notation: crate::syntax::clock::Notation,
+    written: Option<&mut WrittenSymbols>,
+) -> Vec<Option<usize>> {
+    let written = written.map(|w| {
+        *w = WrittenSymbols {
+            line: vec![Symbol::NONE; file.lines.len()],
+            inner: vec![Symbol::NONE; file.lines.len()],
+            spans: vec![Symbol::NONE; file.spans.len()],
+        };
+        w
+    });
     let mut lowerer = Lowerer {
         file,
         source,
         network,
         states: Vec::new(),
         notation,
+        written,
     };
     file.units
         .iter()
@@ -44,6 +67,18 @@ pub fn lower_file_in(
         .collect()
 }
 
+/// The symbols lowering interned, by where their labels are written in the tree; a label it
+/// did not intern (a line outside every unit that lowers) is [`Symbol::NONE`].
+#[derive(Debug, Default, Clone)]
+pub struct WrittenSymbols {
+    /// By line index: the label of an `O` or `M` line, the state name of an `S` line.
+    pub line: Vec<Symbol>,
+    /// By line index: the object of an `S` line's `[object]`.
+    pub inner: Vec<Symbol>,
+    /// By index in [`SyntaxFile::spans`]: the ingredient items of `{..}` values.
+    pub spans: Vec<Symbol>,
+}
+
 /// Lowers the units of one file.
 struct Lowerer<'a> {
     file: &'a SyntaxFile,
@@ -53,6 +88,8 @@ struct Lowerer<'a> {
     states: Vec<State>,
     /// How this file's three-part times read (`m:ss:cc` or `h:mm:ss`).
     notation: crate::syntax::clock::Notation,
+    /// Where to note the symbols interned, when asked ([`lower_file_recording`]).
+    written: Option<&'a mut WrittenSymbols>,
 }
 
 impl<'a> Lowerer<'a> {
@@ -98,8 +135,12 @@ impl<'a> Lowerer<'a> {
             .and_then(|s| source.slice(s).parse::<f64>().ok())
             .map(|r| r + 0.0); // `-0` is 0
 
+        let label = self.network.symbols.intern(source.slice(label));
+        if let Some(written) = &mut self.written {
+            written.line[*motion_line] = label;
+        }
         let motion = Motion {
-            label: self.network.symbols.intern(source.slice(label)),
+            label,
             composite: motion.composite.is_some(),
             times,
             performer,
@@ -153,6 +194,10 @@ impl<'a> Lowerer<'a> {
     fn intern_object(&mut self, label: Span, object: &ObjectSyntax) -> ObjectId {
         let (file, source, network) = (self.file, self.source, &mut *self.network);
         let label = network.symbols.intern(source.slice(label));
+        let mut written = self.written.as_deref_mut();
+        if let Some(written) = &mut written {
+            written.line[object.line] = label;
+        }
         let states = &mut self.states;
         states.clear();
         for &index in &object.states {
@@ -161,19 +206,33 @@ impl<'a> Lowerer<'a> {
             };
             let Some(name) = state.name else { continue };
             let name = network.symbols.intern(source.slice(name));
+            if let Some(written) = &mut written {
+                written.line[index] = name;
+            }
             states.push(match &state.value {
                 None | Some(StateValue::Malformed { .. }) => State::plain(name),
-                Some(StateValue::Object { inner, .. }) => State {
-                    name,
-                    relation: super::object::Relation::Object(
-                        network.symbols.intern(source.slice(*inner)),
-                    ),
-                },
+                Some(StateValue::Object { inner, .. }) => {
+                    let inner = network.symbols.intern(source.slice(*inner));
+                    if let Some(written) = &mut written {
+                        written.inner[index] = inner;
+                    }
+                    State {
+                        name,
+                        relation: super::object::Relation::Object(inner),
+                    }
+                }
                 Some(StateValue::Ingredients { items, .. }) => {
                     let items = file
                         .spans(*items)
                         .iter()
-                        .map(|s| network.symbols.intern(source.slice(*s)))
+                        .enumerate()
+                        .map(|(k, s)| {
+                            let item = network.symbols.intern(source.slice(*s));
+                            if let Some(written) = &mut written {
+                                written.spans[items.start as usize + k] = item;
+                            }
+                            item
+                        })
                         .collect();
                     State::ingredients(name, items)
                 }

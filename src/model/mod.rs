@@ -11,7 +11,7 @@ pub mod object;
 pub mod unit;
 
 pub use interner::{Interner, Symbol};
-pub use lower::{lower_file, lower_file_in};
+pub use lower::{WrittenSymbols, lower_file, lower_file_in, lower_file_recording};
 pub use network::{Network, NetworkIndex};
 pub use object::{Object, ObjectId, ObjectTable, Relation, State};
 pub use unit::{

@@ -36,6 +36,11 @@ impl Parser<'_> {
     }
 
     pub(super) fn kind(&mut self, fields: &[Field]) -> LineKind {
+        if self.fast
+            && let Some(kind) = self.plain_kind(fields)
+        {
+            return kind;
+        }
         let tag_span = fields[0].span;
         let tag_text = self.text(tag_span);
         if tag_span.is_empty() {
@@ -120,6 +125,67 @@ impl Parser<'_> {
                 self.motions.push(motion);
                 LineKind::Motion(MotionId(self.motions.len() as u32 - 1))
             }
+        }
+    }
+
+    /// The object and state lines nearly every line is, read without the checks that cannot
+    /// fire on them: `O⇥label⇥0|1`, `S⇥name` (no ` [` or ` {` in the name, which would be a
+    /// value after a space) and `S⇥name⇥value` (a value not starting with `#`), untagged, no
+    /// field empty. The result is what the general readers give; `None` for any other line.
+    fn plain_kind(&mut self, fields: &[Field]) -> Option<LineKind> {
+        let tag = fields[0].span;
+        let label = fields.get(1)?.span;
+        if tag.len() != 1 || label.is_empty() {
+            return None;
+        }
+        let tag_text = self.text(tag);
+        let tag = Tag {
+            span: tag,
+            number: None,
+        };
+        match (tag_text, fields.len()) {
+            ("O", 3) => {
+                let flag = fields[2].span;
+                if !matches!(self.text(flag), "0" | "1") {
+                    return None;
+                }
+                Some(LineKind::Object(ObjectLine {
+                    tag,
+                    label: Some(label),
+                    flag: Some(flag),
+                    category: None,
+                    goal: None,
+                    extra: self.push_spans(&[]),
+                }))
+            }
+            ("S", 2) => {
+                let name = self.text(label);
+                if name.contains(" [") || name.contains(" {") {
+                    return None;
+                }
+                Some(LineKind::State(StateLine {
+                    tag,
+                    name: Some(label),
+                    value: None,
+                    extra: self.push_spans(&[]),
+                }))
+            }
+            ("S", 3) => {
+                let value = fields[2].span;
+                if value.is_empty() || self.text(value).starts_with('#') {
+                    return None;
+                }
+                // The value's items (if any) come before the (empty) list of extra fields, as
+                // the general reader adds them.
+                let value = self.state_value(value);
+                Some(LineKind::State(StateLine {
+                    tag,
+                    name: Some(label),
+                    value: Some(value),
+                    extra: self.push_spans(&[]),
+                }))
+            }
+            _ => None,
         }
     }
 
