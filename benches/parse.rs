@@ -74,7 +74,7 @@ fn bench(c: &mut Criterion) {
     group.bench_function("line index (built on first use)", |b| {
         b.iter_batched(
             || Source::new("synthetic.txt", source.text.clone()),
-            |source| black_box(source.line_starts().len()),
+            |source| black_box(source.line_index(source.text.len())),
             BatchSize::PerIteration,
         )
     });

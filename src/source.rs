@@ -56,9 +56,11 @@ pub struct FileId(pub u32);
 pub struct Source {
     pub name: String,
     pub text: String,
-    /// Built on first use: most files of a large merge never need a line number.
-    /// 32-bit offsets, as spans are: half the memory of a large file's index.
-    line_starts: std::sync::OnceLock<Vec<u32>>,
+    /// The start of every [`LINE_STRIDE`]th line, built on first use (most files of a large
+    /// merge never need a line number). A line's start is found from the nearest of these by
+    /// a vectorised scan of fewer than [`LINE_STRIDE`] lines: a 16M-line file's index is 2 MB,
+    /// not the 64 MB of one offset a line.
+    line_marks: std::sync::OnceLock<Vec<u32>>,
     /// The number of lines, counted once (buffers are sized from it).
     line_count: usize,
     /// Byte offsets (in `text`) where invalid UTF-8 was replaced.
@@ -72,7 +74,7 @@ impl Source {
             name: name.into(),
             line_count: 1 + memchr::memchr_iter(b'\n', text.as_bytes()).count(),
             text,
-            line_starts: std::sync::OnceLock::new(),
+            line_marks: std::sync::OnceLock::new(),
             invalid_utf8: Vec::new(),
         }
     }
@@ -110,32 +112,57 @@ impl Source {
         source
     }
 
-    /// The byte offset of each line's start, as 32 bits (spans are 32-bit too).
-    pub fn line_starts(&self) -> &[u32] {
-        self.line_starts
-            .get_or_init(|| line_starts(&self.text, self.line_count))
+    /// The start of every [`LINE_STRIDE`]th line, as 32 bits (spans are 32-bit too).
+    fn line_marks(&self) -> &[u32] {
+        self.line_marks
+            .get_or_init(|| line_marks(&self.text, self.line_count))
     }
 
-    /// The number of lines (as many as [`Source::line_starts`] has), without building the
+    /// The byte offset where the 0-based `line` starts; `None` past the last line.
+    pub fn line_start(&self, line: usize) -> Option<usize> {
+        if line >= self.line_count {
+            return None;
+        }
+        let mark = self.line_marks()[line / LINE_STRIDE] as usize;
+        match line % LINE_STRIDE {
+            0 => Some(mark),
+            skip => memchr::memchr_iter(b'\n', &self.text.as_bytes()[mark..])
+                .nth(skip - 1)
+                .map(|newline| mark + newline + 1),
+        }
+    }
+
+    /// The byte range of the 0-based `line` with its line ending; `None` past the last line.
+    pub fn line_range(&self, line: usize) -> Option<std::ops::Range<usize>> {
+        let start = self.line_start(line)?;
+        let end = memchr::memchr(b'\n', &self.text.as_bytes()[start..])
+            .map_or(self.text.len(), |newline| start + newline + 1);
+        Some(start..end)
+    }
+
+    /// The number of lines (a text without a newline is one line), without building the
     /// index: for sizing buffers.
     pub fn line_count(&self) -> usize {
         self.line_count
     }
 
-    /// 0-based line index of a byte offset.
+    /// 0-based line index of a byte offset (the last line for an offset past the end).
     pub fn line_index(&self, offset: usize) -> usize {
-        let offset = u32::try_from(offset).unwrap_or(u32::MAX);
-        match self.line_starts().binary_search(&offset) {
-            Ok(line) => line,
-            Err(next) => next - 1,
-        }
+        let offset = offset.min(self.text.len());
+        let marks = self.line_marks();
+        // The last mark at or before `offset` (the first mark is 0), then the newlines
+        // between it and `offset`: fewer than a stride.
+        let block = marks.partition_point(|&m| m as usize <= offset).max(1) - 1;
+        let mark = marks[block] as usize;
+        block * LINE_STRIDE
+            + memchr::memchr_iter(b'\n', &self.text.as_bytes()[mark..offset]).count()
     }
 
     /// 1-based line and 1-based column (in characters) of a byte offset.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());
         let line = self.line_index(offset);
-        let start = self.line_starts()[line] as usize;
+        let start = self.line_start(line).unwrap_or(0);
         let column = self
             .text
             .get(start..offset)
@@ -145,10 +172,9 @@ impl Source {
 
     /// Byte offset of a 1-based line and column (in characters); clamps to the text.
     pub fn offset_of(&self, line: usize, column: usize) -> usize {
-        let Some(&start) = self.line_starts().get(line.saturating_sub(1)) else {
+        let Some(start) = self.line_start(line.saturating_sub(1)) else {
             return self.text.len();
         };
-        let start = start as usize;
         let rest = &self.text[start..];
         let end_of_line = rest.find('\n').unwrap_or(rest.len());
         rest[..end_of_line]
@@ -162,13 +188,21 @@ impl Source {
     }
 }
 
-/// The start of each of the `count` lines of `text`, in a vector of that size from the start
-/// (grown by doubling, the index of a large file took half as much again while it was built).
-fn line_starts(text: &str, count: usize) -> Vec<u32> {
-    let mut starts = Vec::with_capacity(count);
-    starts.push(0);
-    starts.extend(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| (i + 1) as u32));
-    starts
+/// Lines between two entries of a [`Source`]'s line index.
+pub const LINE_STRIDE: usize = 32;
+
+/// The start of every [`LINE_STRIDE`]th of the `count` lines of `text`, in a vector of its
+/// final size from the start.
+fn line_marks(text: &str, count: usize) -> Vec<u32> {
+    let mut marks = Vec::with_capacity(count.div_ceil(LINE_STRIDE));
+    marks.push(0);
+    marks.extend(
+        memchr::memchr_iter(b'\n', text.as_bytes())
+            .enumerate()
+            .filter(|(i, _)| (i + 1) % LINE_STRIDE == 0)
+            .map(|(_, newline)| (newline + 1) as u32),
+    );
+    marks
 }
 
 /// All sources of one run, addressed by [`FileId`]; diagnostics point into it.
@@ -252,17 +286,56 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceDb {
             .sources
             .get(id.0 as usize)
             .ok_or(codespan_reporting::files::Error::FileMissing)?;
-        let starts = source.line_starts();
-        let start =
-            *starts
-                .get(line_index)
-                .ok_or(codespan_reporting::files::Error::LineTooLarge {
-                    given: line_index,
-                    max: starts.len() - 1,
-                })? as usize;
-        let end = starts
-            .get(line_index + 1)
-            .map_or(source.text.len(), |&end| end as usize);
-        Ok(start..end)
+        source
+            .line_range(line_index)
+            .ok_or(codespan_reporting::files::Error::LineTooLarge {
+                given: line_index,
+                max: source.line_count() - 1,
+            })
+    }
+}
+
+#[cfg(test)]
+mod line_index_tests {
+    use super::{LINE_STRIDE, Source};
+
+    /// Every offset's line and every line's range, against a plain scan, for texts of a few
+    /// strides with and without a last newline, empty lines and CRLF.
+    #[test]
+    fn the_sparse_index_agrees_with_a_scan() {
+        for lines in [
+            0,
+            1,
+            LINE_STRIDE - 1,
+            LINE_STRIDE,
+            LINE_STRIDE + 1,
+            3 * LINE_STRIDE + 5,
+        ] {
+            for last_newline in [false, true] {
+                let mut text = String::new();
+                for i in 0..lines {
+                    text.push_str(&"é".repeat(i % 3));
+                    text.push_str(if i % 5 == 0 { "\r\n" } else { "\n" });
+                }
+                if !last_newline {
+                    text.push_str("end");
+                }
+                let source = Source::new("t", text.clone());
+                let starts: Vec<usize> = std::iter::once(0)
+                    .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+                    .collect();
+                assert_eq!(source.line_count(), starts.len());
+                for offset in 0..=text.len() + 2 {
+                    let line = starts.partition_point(|&s| s <= offset.min(text.len())) - 1;
+                    assert_eq!(source.line_index(offset), line, "offset {offset}");
+                }
+                for (line, &start) in starts.iter().enumerate() {
+                    let end = starts.get(line + 1).copied().unwrap_or(text.len());
+                    assert_eq!(source.line_start(line), Some(start));
+                    assert_eq!(source.line_range(line), Some(start..end));
+                }
+                assert_eq!(source.line_start(starts.len()), None);
+            }
+        }
     }
 }

@@ -892,13 +892,10 @@ mod tests {
 
     /// The lines a span touches, as the line index finds them.
     fn by_index(source: &Source, span: Span) -> Span {
-        let starts = source.line_starts();
         let first = source.line_index(span.start as usize);
         let last = source.line_index((span.end as usize).max(span.start as usize + 1) - 1);
-        let end = starts
-            .get(last + 1)
-            .map_or(source.text.len(), |&end| end as usize);
-        Span::new(starts[first] as usize, end)
+        let end = source.line_start(last + 1).unwrap_or(source.text.len());
+        Span::new(source.line_start(first).unwrap_or(0), end)
     }
 
     #[test]

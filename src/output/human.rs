@@ -207,9 +207,8 @@ fn excerpts(db: &SourceDb, places: &[Place]) -> (Excerpts, Vec<(usize, Range<usi
                 excerpt.text.push('\n');
                 continue;
             };
-            let starts = source.line_starts();
-            let line_start = starts[line] as usize;
-            let mut line_end = starts.get(line + 1).map_or(text.len(), |&end| end as usize);
+            let range = source.line_range(line).unwrap_or(text.len()..text.len());
+            let (line_start, mut line_end) = (range.start, range.end);
             while line_end > line_start && matches!(text.as_bytes()[line_end - 1], b'\n' | b'\r') {
                 line_end -= 1;
             }
