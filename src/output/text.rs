@@ -12,9 +12,12 @@ pub fn write_unit(out: &mut String, unit: &FunctionalUnit, network: &Network, co
 
 /// The state lines of each object, rendered once: networks repeat objects across many units.
 /// A map, not a table of every object: a part of a large network sees few of its objects.
+/// The lines live one after another in one buffer: no allocation per object.
 #[derive(Default)]
 pub struct StateCache {
-    lines: rustc_hash::FxHashMap<u32, Box<str>>,
+    /// Object id -> where its lines are in `text`.
+    lines: rustc_hash::FxHashMap<u32, (u32, u32)>,
+    text: String,
 }
 
 /// [`write_unit`] with a cache of rendered state lines shared across calls.
@@ -105,53 +108,74 @@ fn write_object(out: &mut String, object: &UnitObject, network: &Network, cache:
         out.push_str("\t!");
     }
     out.push('\n');
-    let lines = cache
-        .lines
-        .entry(object.object.0)
-        .or_insert_with(|| state_lines(model, network).into());
-    out.push_str(lines);
+    if model.states.is_empty() {
+        return;
+    }
+    let StateCache { lines, text } = cache;
+    let &mut (start, end) = lines.entry(object.object.0).or_insert_with(|| {
+        let start = text.len();
+        state_lines(model, network, text);
+        // Rendered text past 4 GB is not cached (the cache then holds only what fits).
+        match (u32::try_from(start), u32::try_from(text.len())) {
+            (Ok(start), Ok(end)) => (start, end),
+            _ => (0, 0),
+        }
+    });
+    if start == end {
+        // Not cached: rendered again, straight into the output.
+        state_lines(model, network, out);
+    } else {
+        out.push_str(&text[start as usize..end as usize]);
+    }
 }
 
-/// `S⇥state` lines of an object, in alphabetical order. Rendered into one buffer and sorted as
-/// ranges of it: a merged network renders millions of objects.
-fn state_lines(model: &crate::model::Object, network: &Network) -> String {
+/// Appends the `S⇥state` lines of an object, in alphabetical order: written in the model's
+/// order straight into `out`, then, only if that is not already the order, sorted as ranges of
+/// what was written (a merged network renders millions of objects, most with one state).
+fn state_lines(model: &crate::model::Object, network: &Network, out: &mut String) {
     let symbols = &network.symbols;
-    let mut text = String::new();
+    let base = out.len();
+    // Each line's content (without `S⇥` and the newline), as a range of `out`.
     let mut ranges: smallvec::SmallVec<[(usize, usize); 8]> = smallvec::SmallVec::new();
     for state in model.states.iter() {
-        let start = text.len();
-        text.push_str(symbols.resolve(state.name));
+        out.push_str("S\t");
+        let start = out.len();
+        out.push_str(symbols.resolve(state.name));
         match &state.relation {
             Relation::None => {}
             Relation::Object(o) => {
-                text.push_str("\t[");
-                text.push_str(symbols.resolve(*o));
-                text.push(']');
+                out.push_str("\t[");
+                out.push_str(symbols.resolve(*o));
+                out.push(']');
             }
             Relation::Ingredients(items) => {
                 let mut names: smallvec::SmallVec<[&str; 8]> =
                     items.iter().map(|i| symbols.resolve(*i)).collect();
                 names.sort_unstable();
-                text.push_str("\t{");
+                out.push_str("\t{");
                 for (i, name) in names.iter().enumerate() {
                     if i > 0 {
-                        text.push(',');
+                        out.push(',');
                     }
-                    text.push_str(name);
+                    out.push_str(name);
                 }
-                text.push('}');
+                out.push('}');
             }
         }
-        ranges.push((start, text.len()));
-    }
-    ranges.sort_unstable_by(|a, b| text[a.0..a.1].cmp(&text[b.0..b.1]));
-    let mut out = String::with_capacity(text.len() + 3 * ranges.len());
-    for (start, end) in ranges {
-        out.push_str("S\t");
-        out.push_str(&text[start..end]);
+        ranges.push((start, out.len()));
         out.push('\n');
     }
-    out
+    let text = |&(start, end): &(usize, usize)| &out[start..end];
+    if ranges.windows(2).all(|w| text(&w[0]) <= text(&w[1])) {
+        return;
+    }
+    ranges.sort_unstable_by(|a, b| text(a).cmp(text(b)));
+    let written = out.split_off(base);
+    for (start, end) in ranges {
+        out.push_str("S\t");
+        out.push_str(&written[start - base..end - base]);
+        out.push('\n');
+    }
 }
 
 /// A whole network or subgraph: header comments, a leading `//`, then the units.
@@ -170,4 +194,35 @@ pub fn write_units<'a>(
         write_unit_cached(&mut out, unit, network, &comments, &mut cache);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::{FileId, Source};
+
+    fn rendered(text: &str) -> String {
+        let source = Source::new("t.txt", text);
+        let parsed = crate::syntax::parse(&source, FileId(0));
+        let mut network = Network::default();
+        crate::model::lower_file(&parsed.file, &source, FileId(0), &mut network);
+        let mut cache = StateCache::default();
+        let mut out = String::new();
+        for unit in &network.units {
+            write_unit_cached(&mut out, unit, &network, &[], &mut cache);
+        }
+        out
+    }
+
+    /// States come out in alphabetical order of their lines, a name before the same name with
+    /// a value (`in` < `in⇥[bowl]`, though `⇥` sorts before the newline), items sorted; the
+    /// cached rendering of a repeated object is the same text.
+    #[test]
+    fn states_are_written_in_alphabetical_order() {
+        let unit = "O\tegg\t1\nS\twhole\nS\tin\t[bowl]\nS\tin\nS\tcontains\t{b,a}\nM\tcrack\nO\tegg\t1\nS\tcracked\n//\n";
+        let twice = format!("{unit}{unit}");
+        let expected = "O\tegg\t1\nS\tcontains\t{a,b}\nS\tin\nS\tin\t[bowl]\nS\twhole\nM\tcrack\nO\tegg\t1\nS\tcracked\n//\n";
+        assert_eq!(rendered(unit), expected);
+        assert_eq!(rendered(&twice), format!("{expected}{expected}"));
+    }
 }
