@@ -29,6 +29,41 @@ pub struct Interner {
     bounds: Vec<usize>,
     /// Each symbol's hash, in symbol order (for [`Interner::absorb`]).
     hashes: Vec<u32>,
+    /// A direct-mapped cache of short strings (state names, most labels): a string of at most
+    /// 16 bytes is its own exact key (its bytes and its length), so a hit needs neither a hash
+    /// of the text nor a comparison. Allocated on first use.
+    short: Vec<ShortEntry>,
+}
+
+/// A short string as its own key: its bytes zero-padded to 16, and its length (which tells
+/// `a` from `a\0`).
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct ShortEntry {
+    bytes: u128,
+    len: u32,
+    symbol: Symbol,
+}
+
+/// Entries of [`Interner::short`] (a power of two).
+const SHORT_SLOTS: usize = 1024;
+
+/// The key of a string of at most 16 bytes.
+#[inline]
+fn short_key(text: &str) -> Option<(u128, u32)> {
+    let bytes = text.as_bytes();
+    if bytes.len() > 16 {
+        return None;
+    }
+    let mut padded = [0u8; 16];
+    padded[..bytes.len()].copy_from_slice(bytes);
+    Some((u128::from_le_bytes(padded), bytes.len() as u32))
+}
+
+#[inline]
+fn short_slot(bytes: u128, len: u32) -> usize {
+    let mixed = ((bytes as u64) ^ ((bytes >> 64) as u64).rotate_left(29) ^ u64::from(len))
+        .wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    (mixed >> (64 - SHORT_SLOTS.trailing_zeros())) as usize
 }
 
 impl Default for Interner {
@@ -38,6 +73,7 @@ impl Default for Interner {
             text: String::new(),
             bounds: vec![0],
             hashes: Vec::new(),
+            short: Vec::new(),
         }
     }
 }
@@ -67,7 +103,25 @@ impl Interner {
     }
 
     pub fn intern(&mut self, text: &str) -> Symbol {
-        self.intern_hashed(text, hash_text(text))
+        let Some((bytes, len)) = short_key(text) else {
+            return self.intern_hashed(text, hash_text(text));
+        };
+        if self.short.is_empty() {
+            let empty = ShortEntry {
+                bytes: 0,
+                len: u32::MAX,
+                symbol: Symbol::NONE,
+            };
+            self.short = vec![empty; SHORT_SLOTS];
+        }
+        let slot = short_slot(bytes, len);
+        let cached = self.short[slot];
+        if cached.bytes == bytes && cached.len == len {
+            return cached.symbol;
+        }
+        let symbol = self.intern_hashed(text, hash_text(text));
+        self.short[slot] = ShortEntry { bytes, len, symbol };
+        symbol
     }
 
     /// [`Interner::intern`] with the string's hash already computed.
@@ -149,6 +203,30 @@ mod tests {
         assert_eq!([a, b, c].map(|s| symbols.resolve(s)), ["egg", "", "eggs"]);
         assert_eq!(symbols.get("eggs"), Some(c));
         assert_eq!(symbols.get("egg "), None);
+    }
+
+    /// The short-string cache never changes what `intern` returns: checked against a map over
+    /// many strings around its 16-byte limit, with NUL bytes and slot collisions (far more
+    /// strings than slots).
+    #[test]
+    fn the_short_string_cache_agrees_with_a_map() {
+        let mut symbols = Interner::new();
+        let mut oracle: std::collections::HashMap<String, Symbol> = Default::default();
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..50_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let len = (seed % 19) as usize;
+            let text: String = (0..len)
+                .map(|i| ["a", "b", "\0", "é"][((seed >> (i * 2 + 8)) & 3) as usize])
+                .collect();
+            let got = symbols.intern(&text);
+            let want = *oracle.entry(text.clone()).or_insert(got);
+            assert_eq!(got, want, "{text:?}");
+            assert_eq!(symbols.resolve(got), text);
+        }
+        assert_eq!(symbols.len(), oracle.len());
     }
 
     #[test]

@@ -159,8 +159,12 @@ impl Parser<'_> {
                 }))
             }
             ("S", 2) => {
-                let name = self.text(label);
-                if name.contains(" [") || name.contains(" {") {
+                // Bytes, not `str::contains`: a substring searcher is built for every call.
+                let name = self.text(label).as_bytes();
+                if name
+                    .windows(2)
+                    .any(|w| w[0] == b' ' && matches!(w[1], b'[' | b'{'))
+                {
                     return None;
                 }
                 Some(LineKind::State(StateLine {
