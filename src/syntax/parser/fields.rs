@@ -12,43 +12,44 @@ impl Parser<'_> {
     /// The fields of a line in the plain form nearly every line has: fields separated by single
     /// TABs, none with spaces at either end, no `\r` or control character, not a comment. For
     /// it, splitting at the TABs gives what the token-level [`split_fields`] gives, at a
-    /// fraction of the cost. `None` for any other line.
-    pub(super) fn plain_fields(&mut self, content: Span) -> Option<FieldRange> {
-        if self.has_controls || !self.fast {
+    /// fraction of the cost. `None` for any other line. `tabs` are the line's TABs (offsets in
+    /// the text) and `no_return` says that its content holds no `\r`: the file reader finds
+    /// both for all lines in one scan, so the line's other bytes are never looked at.
+    pub(super) fn plain_fields(
+        &mut self,
+        content: Span,
+        tabs: &[usize],
+        no_return: bool,
+    ) -> Option<FieldRange> {
+        if self.has_controls || !self.fast || !no_return {
             return None;
         }
-        let bytes = &self.source.text.as_bytes()[content.range()];
+        let text = self.source.text.as_bytes();
+        let bytes = &text[content.range()];
         if matches!(bytes.first(), None | Some(b'\t' | b' ' | b'#')) || bytes.last() == Some(&b' ')
         {
             return None;
         }
-        // Written straight into the file's field list, and taken back if the line is not plain.
-        let start = self.fields.len();
-        let mut field_start = 0;
-        let mut previous = 0u8;
-        let mut spaces = false;
-        let mut plain = true;
-        for (i, &byte) in bytes.iter().enumerate() {
-            match byte {
-                b'\t' if previous == b' ' => plain = false,
-                b'\t' => {
-                    let raw = content.sub(field_start, i);
-                    self.fields.push(Field { span: raw, raw });
-                    field_start = i + 1;
-                }
-                b' ' if previous == b'\t' => plain = false,
-                b' ' => spaces = true,
-                b'\r' => plain = false,
-                _ => {}
-            }
-            previous = byte;
-        }
         // Without a TAB, spaces may separate fields: that is the token-level path's to decide.
-        if !plain || (self.fields.len() == start && spaces) {
-            self.fields.truncate(start);
+        if tabs.is_empty() && memchr::memchr(b' ', bytes).is_some() {
             return None;
         }
-        let raw = content.sub(field_start, bytes.len());
+        // Written straight into the file's field list, and taken back if the line is not plain.
+        let start = self.fields.len();
+        let end = content.end as usize;
+        let mut field_start = content.start as usize;
+        for &tab in tabs {
+            // A space beside a TAB is the token-level path's. (The line does not start with a
+            // TAB, so one is always before it.)
+            if text[tab - 1] == b' ' || (tab + 1 < end && text[tab + 1] == b' ') {
+                self.fields.truncate(start);
+                return None;
+            }
+            let raw = Span::new(field_start, tab);
+            self.fields.push(Field { span: raw, raw });
+            field_start = tab + 1;
+        }
+        let raw = Span::new(field_start, end);
         self.fields.push(Field { span: raw, raw });
         Some(FieldRange {
             start: start as u32,

@@ -154,20 +154,35 @@ impl<'a> Parser<'a> {
         // A unit is rarely under eight lines: enough room that the list seldom grows.
         grouper.units.reserve(lines.capacity() / 8);
         let mut tokens: Tokens = Vec::with_capacity(16);
+        // The TABs, line ends and `\r`s of the whole part, found by one vectorised scan: a
+        // plain line is split at its TABs without looking at its other bytes.
+        let mut marks =
+            memchr::memchr3_iter(b'\t', b'\n', b'\r', &bytes[start..]).map(|i| i + start);
+        let mut tabs: smallvec::SmallVec<[usize; 8]> = smallvec::SmallVec::new();
         let mut line_start = start;
         while line_start < text.len() {
-            // A line ends at `\n` or `\r\n` (a lone `\r` is a token of the line, reported).
-            let (content_end, next) = match memchr::memchr(b'\n', &bytes[line_start..]) {
-                Some(i) => {
-                    let newline = line_start + i;
-                    let crlf = newline > line_start && bytes[newline - 1] == b'\r';
-                    (newline - usize::from(crlf), newline + 1)
+            tabs.clear();
+            let mut returns = 0;
+            let newline = loop {
+                match marks.next() {
+                    Some(i) if bytes[i] == b'\n' => break Some(i),
+                    Some(i) if bytes[i] == b'\t' => tabs.push(i),
+                    Some(_) => returns += 1,
+                    None => break None,
                 }
-                None => (text.len(), text.len()),
+            };
+            // A line ends at `\n` or `\r\n` (a lone `\r` is a token of the line, reported).
+            let (content_end, next, crlf) = match newline {
+                Some(newline) => {
+                    let crlf = newline > line_start && bytes[newline - 1] == b'\r';
+                    (newline - usize::from(crlf), newline + 1, crlf)
+                }
+                None => (text.len(), text.len(), false),
             };
             let content = Span::new(line_start, content_end);
             let newline = Span::new(content_end, next);
-            let line = match self.plain_fields(content) {
+            let no_return = returns == usize::from(crlf);
+            let line = match self.plain_fields(content, &tabs, no_return) {
                 Some(fields) => self.fields_line(content, newline, Separator::Tabs, fields),
                 None => {
                     tokens.clear();
