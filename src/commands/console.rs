@@ -8,7 +8,7 @@ use crate::output::human;
 use crate::output::stdout::{self, StdoutError};
 use crate::{Diagnostic, SourceDb};
 use codespan_reporting::term::WriteStyle;
-use codespan_reporting::term::termcolor::{ColorChoice, NoColor, StandardStream};
+use codespan_reporting::term::termcolor::{BufferedStandardStream, ColorChoice, NoColor};
 use std::io::{self, Write};
 
 /// `--color`: when to colour output.
@@ -89,7 +89,9 @@ impl Console {
         match &mut self.captured {
             Some(captured) => write(&mut NoColor::new(&mut captured.stdout)).map_err(StdoutError),
             None => {
-                let mut out = StandardStream::stdout(self.stdout_color);
+                // Buffered: a report is thousands of small pieces, each a write call unbuffered
+                // (stdout is only line-buffered).
+                let mut out = BufferedStandardStream::stdout(self.stdout_color);
                 write(&mut out)
                     .and_then(|()| out.flush())
                     .map_err(StdoutError)
@@ -122,8 +124,9 @@ impl Console {
                 human::write_diagnostics(&mut NoColor::new(&mut captured.stderr), db, diagnostics)
             }
             None => {
-                let mut err = StandardStream::stderr(self.stderr_color);
-                human::write_diagnostics(&mut err, db, diagnostics)
+                // Buffered, and flushed before anything else is written to stderr.
+                let mut err = BufferedStandardStream::stderr(self.stderr_color);
+                human::write_diagnostics(&mut err, db, diagnostics).and_then(|()| err.flush())
             }
         }
     }
