@@ -126,6 +126,30 @@ fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
     }
 }
 
+/// Whether `bytes` has an ASCII upper-case letter or a non-ASCII byte: eight bytes at a time
+/// (`A`..=`Z` found by two carry-free additions per byte, as no byte is 0x80 or more by then).
+fn has_upper_or_non_ascii(bytes: &[u8]) -> bool {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    const HIGH: u64 = 0x8080_8080_8080_8080;
+    let mut chunks = bytes.chunks_exact(8);
+    for chunk in &mut chunks {
+        let word = u64::from_le_bytes(chunk.try_into().expect("eight bytes"));
+        if word & HIGH != 0 {
+            return true;
+        }
+        // The high bit of each byte: set by the first sum from `A` on, by the second past `Z`.
+        let from_a = word.wrapping_add(ONES * u64::from(0x80 - b'A'));
+        let past_z = word.wrapping_add(ONES * u64::from(0x80 - b'Z' - 1));
+        if from_a & !past_z & HIGH != 0 {
+            return true;
+        }
+    }
+    chunks
+        .remainder()
+        .iter()
+        .any(|&b| b.is_ascii_uppercase() || !b.is_ascii())
+}
+
 /// How many further uses of one upper-case label F703 shows as secondary labels.
 pub const F703_PLACES: usize = 8;
 
@@ -170,9 +194,7 @@ fn check_case<'a>(
         .as_bytes()
         .get(from.start as usize..line.span.end as usize)
         .unwrap_or(&[]);
-    if !rest.iter().fold(false, |found, &b| {
-        found | b.is_ascii_uppercase() | !b.is_ascii()
-    }) {
+    if !has_upper_or_non_ascii(rest) {
         return;
     }
     let upper = |span: &Span| {
@@ -265,6 +287,24 @@ declare_rule! {
 #[cfg(test)]
 mod tests {
     use super::space_by_comma;
+
+    /// The word-at-a-time test against the byte test, for every byte at every position of
+    /// slices up to 24 bytes.
+    #[test]
+    fn upper_case_scan_agrees_with_the_byte_test() {
+        for len in 0..24 {
+            for at in 0..len {
+                for b in 0..=255u8 {
+                    let mut bytes = vec![b'a'; len];
+                    bytes[at] = b;
+                    let want = bytes
+                        .iter()
+                        .any(|&b| b.is_ascii_uppercase() || !b.is_ascii());
+                    assert_eq!(super::has_upper_or_non_ascii(&bytes), want, "{bytes:?}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn space_by_comma_is_the_first_comma_space_else_the_first_space_comma() {
