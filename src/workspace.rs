@@ -167,6 +167,16 @@ pub fn read_source_limited(path: &Path, limit: u64) -> Result<Source, InputError
     if metadata.len() > limit {
         return Err(too_large());
     }
+    if metadata.is_file()
+        && metadata.len() >= PARALLEL_READ_BYTES
+        && let Some(bytes) = read_in_pieces(&file, metadata.len() as usize)
+    {
+        let source = Source::from_vec(path.display().to_string(), bytes);
+        if source.text.len() as u64 > MAX_INPUT {
+            return Err(too_large());
+        }
+        return Ok(source);
+    }
     read_stream(
         path,
         path.display().to_string(),
@@ -174,6 +184,37 @@ pub fn read_source_limited(path: &Path, limit: u64) -> Result<Source, InputError
         metadata.len() as usize,
         limit,
     )
+}
+
+/// A regular file at least this large is read by several threads at once.
+const PARALLEL_READ_BYTES: u64 = 32 << 20;
+
+/// Reads the `len` bytes of a regular file in one piece per core, each thread reading its
+/// piece at its offset: the copy from the page cache and the faults of the new pages are
+/// shared out. `None` when the file is not `len` bytes long any more (it changed while read)
+/// or a read fails: the caller then reads it as a stream, which reports what is wrong.
+fn read_in_pieces(file: &std::fs::File, len: usize) -> Option<Vec<u8>> {
+    use std::os::unix::fs::FileExt;
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(8);
+    // Zeroed: fresh pages from the system, touched first by the reads.
+    let mut bytes = vec![0u8; len];
+    let piece = len.div_ceil(threads).max(1);
+    let all_read = std::thread::scope(|scope| {
+        let readers: Vec<_> = bytes
+            .chunks_mut(piece)
+            .enumerate()
+            .map(|(i, chunk)| scope.spawn(move || file.read_exact_at(chunk, (i * piece) as u64)))
+            .collect();
+        readers
+            .into_iter()
+            .all(|reader| matches!(reader.join(), Ok(Ok(()))))
+    });
+    // Nothing past the end: a file that grew is read again as a stream.
+    let mut probe = [0u8; 1];
+    let at_end = matches!(file.read_at(&mut probe, len as u64), Ok(0));
+    (all_read && at_end).then_some(bytes)
 }
 
 /// The name a source read from stdin has when `--stdin-filename` gives none.
@@ -250,4 +291,31 @@ pub fn read_files(files: &[PathBuf], progress: &(dyn Fn() + Sync)) -> Result<Sou
         db.add(source?);
     }
     Ok(db)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::read_in_pieces;
+    use std::io::Write;
+
+    /// Pieces read in parallel join to the file's bytes; a file that is not the expected
+    /// length (it grew or shrank since its size was read) is left to the stream reader.
+    #[test]
+    fn a_file_read_in_pieces_is_the_file_or_nothing() {
+        let mut file = tempfile::tempfile().expect("temporary file");
+        let bytes: Vec<u8> = (0..100_003u32).map(|i| (i % 251) as u8).collect();
+        file.write_all(&bytes).expect("written");
+        assert_eq!(read_in_pieces(&file, bytes.len()), Some(bytes.clone()));
+        assert_eq!(
+            read_in_pieces(&file, bytes.len() - 1),
+            None,
+            "the file grew"
+        );
+        assert_eq!(
+            read_in_pieces(&file, bytes.len() + 1),
+            None,
+            "the file shrank"
+        );
+        assert_eq!(read_in_pieces(&file, 1), None);
+    }
 }
