@@ -818,3 +818,118 @@ declare_rule! {
         good: "O\tdrinking glass\t0\n",
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lint::FileInput;
+    use crate::model::{Network, lower_file_recording};
+    use crate::source::Source;
+
+    /// One label: its kind, text, count, and per file its count and places.
+    type Row = (usize, String, usize, Vec<(FileId, usize, Vec<Span>)>);
+
+    /// Every label's count and places, in a fixed order.
+    fn table(words: &Vocabulary) -> Vec<Row> {
+        let mut rows: Vec<_> = words
+            .labels
+            .iter()
+            .enumerate()
+            .flat_map(|(kind, map)| {
+                map.iter().map(move |(label, entry)| {
+                    let files = entry
+                        .files
+                        .iter()
+                        .map(|u| (u.file, u.count, u.places.clone()))
+                        .collect();
+                    (kind, label.to_string(), entry.count, files)
+                })
+            })
+            .collect();
+        rows.sort_by(|a, b| (a.0, &a.1).cmp(&(b.0, &b.1)));
+        rows
+    }
+
+    /// Counting by the symbols lowering noted gives what counting each use by its text gives
+    /// (the way it was counted before), also for labels lowering never interned: lines of
+    /// units that do not lower (two motions, no outputs), states before any object, empty
+    /// items, and a label used more often than a finding names places.
+    #[test]
+    fn counting_by_symbol_agrees_with_counting_each_use() {
+        let text = "S\tstray\t{salt,pepper}\n//\nO\tegg\t1\nS\tin\t[bowl]\nM\tcrack\nM\tbeat\nO\tegg\t1\n//\n\
+            O\tonion\t0\nM\tchop\n//\n"
+            .to_string()
+            + &"O\tegg\t1\nS\tcontains\t{salt,,egg}\nM\tbeat\nO\tbatter\t1\nS\tin\t[bowl]\n//\n"
+                .repeat(12);
+        let source = Source::new("t.txt", text);
+        let parsed = crate::syntax::parse(&source, FileId(3));
+        let mut network = Network::new();
+        let mut written = WrittenSymbols::default();
+        let notation = crate::syntax::clock::Notation::of(&parsed.file);
+        let units = lower_file_recording(
+            &parsed.file,
+            &source,
+            FileId(3),
+            &mut network,
+            notation,
+            Some(&mut written),
+        );
+        let input = FileInput {
+            file: FileId(3),
+            source: &source,
+            syntax: &parsed.file,
+            network: &network,
+            units: &units,
+            notation,
+        };
+        let mut by_symbol = Vocabulary::default();
+        by_symbol.count_file(&input, Some(&written));
+        let mut by_text = Vocabulary::default();
+        by_text.count_file(&input, None);
+        // The oracle: each use added by its text, in line order.
+        let mut each_use = Vocabulary::default();
+        for line in &parsed.file.lines {
+            let file = input.file;
+            match &line.kind {
+                LineKind::Object(o) => {
+                    if let Some(l) = o.label {
+                        each_use.add(Kind::Object, input.text(l), file, l);
+                    }
+                }
+                LineKind::Motion(m) => {
+                    if let Some(l) = input.syntax.motion(*m).label {
+                        each_use.add(Kind::Motion, input.text(l), file, l);
+                    }
+                }
+                LineKind::State(s) => {
+                    if let Some(n) = s.name {
+                        each_use.add(Kind::State, input.text(n), file, n);
+                    }
+                    match &s.value {
+                        Some(StateValue::Object { inner, .. }) => {
+                            each_use.add(Kind::Object, input.text(*inner), file, *inner)
+                        }
+                        Some(StateValue::Ingredients { items, .. }) => {
+                            for &i in input.syntax.spans(*items) {
+                                each_use.add(Kind::Object, input.text(i), file, i);
+                            }
+                        }
+                        _ => {}
+                    }
+                }
+                _ => {}
+            }
+        }
+        let want = table(&each_use);
+        assert!(
+            want.iter().any(|row| row.1 == "stray"),
+            "a label lowering never saw"
+        );
+        assert!(
+            want.iter().any(|row| row.2 > PLACES),
+            "a label with more uses than places"
+        );
+        assert_eq!(table(&by_symbol), want);
+        assert_eq!(table(&by_text), want);
+    }
+}
