@@ -171,11 +171,7 @@ pub fn read_source_limited(path: &Path, limit: u64) -> Result<Source, InputError
         && metadata.len() >= PARALLEL_READ_BYTES
         && let Some(bytes) = read_in_pieces(&file, metadata.len() as usize)
     {
-        let source = Source::from_vec(path.display().to_string(), bytes);
-        if source.text.len() as u64 > MAX_INPUT {
-            return Err(too_large());
-        }
-        return Ok(source);
+        return source_of(path.display().to_string(), bytes).ok_or_else(too_large);
     }
     read_stream(
         path,
@@ -261,12 +257,14 @@ fn read_stream(
     if bytes.len() as u64 > limit {
         return Err(too_large());
     }
+    source_of(name, bytes).ok_or_else(too_large)
+}
+
+/// The source of bytes read whole; `None` when its text is too large for 32-bit positions
+/// (each invalid byte becomes a 3-byte U+FFFD, so the text may outgrow the bytes).
+fn source_of(name: String, bytes: Vec<u8>) -> Option<Source> {
     let source = Source::from_vec(name, bytes);
-    // Each invalid byte becomes a 3-byte U+FFFD: the text may outgrow the positions.
-    if source.text.len() as u64 > MAX_INPUT {
-        return Err(too_large());
-    }
-    Ok(source)
+    (source.text.len() as u64 <= MAX_INPUT).then_some(source)
 }
 
 /// Collects and reads every input file.

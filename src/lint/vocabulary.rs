@@ -137,6 +137,20 @@ struct Entry {
 }
 
 impl Entry {
+    /// Adds one file's uses; the next part of the same file (a large file is counted in parts)
+    /// continues that file's record.
+    fn add_file(&mut self, uses: FileUses) {
+        self.count += uses.count;
+        match self.files.last_mut() {
+            Some(last) if last.file == uses.file => {
+                last.count += uses.count;
+                let room = PLACES.saturating_sub(last.places.len());
+                last.places.extend(uses.places.into_iter().take(room));
+            }
+            _ => self.files.push(uses),
+        }
+    }
+
     fn first_place(&self) -> Option<(FileId, Span)> {
         let uses = self.files.first()?;
         Some((uses.file, *uses.places.first()?))
@@ -153,28 +167,6 @@ pub struct Vocabulary {
 }
 
 impl Vocabulary {
-    pub fn add(&mut self, kind: Kind, label: &str, file: FileId, span: Span) {
-        let map = &mut self.labels[kind as usize];
-        let entry = match map.get_mut(label) {
-            Some(entry) => entry,
-            None => map.entry(label.into()).or_default(),
-        };
-        entry.count += 1;
-        match entry.files.last_mut() {
-            Some(uses) if uses.file == file => {
-                uses.count += 1;
-                if uses.places.len() < PLACES {
-                    uses.places.push(span);
-                }
-            }
-            _ => entry.files.push(FileUses {
-                file,
-                count: 1,
-                places: vec![span],
-            }),
-        }
-    }
-
     /// Moves the places in `file` through `map` (a JSON file's units are checked as text, and
     /// their places mapped back to the JSON).
     pub fn map_spans(&mut self, file: FileId, map: &dyn Fn(Span) -> Span) {
@@ -193,22 +185,9 @@ impl Vocabulary {
             let mine = &mut self.labels[kind];
             for (label, entry) in map {
                 let slot = mine.entry(label).or_default();
-                slot.count += entry.count;
-                let mut files = entry.files.into_iter();
-                // The next part of the same file (a large file is counted in parts) continues
-                // that file's record.
-                if let Some(last) = slot.files.last_mut()
-                    && let Some(next) = files.next()
-                {
-                    if last.file == next.file {
-                        last.count += next.count;
-                        let room = PLACES.saturating_sub(last.places.len());
-                        last.places.extend(next.places.into_iter().take(room));
-                    } else {
-                        slot.files.push(next);
-                    }
+                for uses in entry.files {
+                    slot.add_file(uses);
                 }
-                slot.files.extend(files);
             }
         }
         self.videos.extend(other.videos);
@@ -285,22 +264,14 @@ impl Vocabulary {
         }
     }
 
-    /// [`Vocabulary::add`] of all the uses of one label in one file at once.
+    /// All the uses of one label in one file.
     fn add_uses(&mut self, kind: Kind, label: &str, uses: FileUses) {
         let map = &mut self.labels[kind as usize];
         let entry = match map.get_mut(label) {
             Some(entry) => entry,
             None => map.entry(label.into()).or_default(),
         };
-        entry.count += uses.count;
-        match entry.files.last_mut() {
-            Some(last) if last.file == uses.file => {
-                last.count += uses.count;
-                let room = PLACES.saturating_sub(last.places.len());
-                last.places.extend(uses.places.into_iter().take(room));
-            }
-            _ => entry.files.push(uses),
-        }
+        entry.add_file(uses);
     }
 
     /// F961 for each label with a more frequent near-identical label of its kind: one finding
@@ -829,6 +800,30 @@ mod tests {
     /// One label: its kind, text, count, and per file its count and places.
     type Row = (usize, String, usize, Vec<(FileId, usize, Vec<Span>)>);
 
+    /// The oracle: one use counted by its text, as labels were counted before they were
+    /// counted by symbol.
+    fn add(words: &mut Vocabulary, kind: Kind, label: &str, file: FileId, span: Span) {
+        let map = &mut words.labels[kind as usize];
+        let entry = match map.get_mut(label) {
+            Some(entry) => entry,
+            None => map.entry(label.into()).or_default(),
+        };
+        entry.count += 1;
+        match entry.files.last_mut() {
+            Some(uses) if uses.file == file => {
+                uses.count += 1;
+                if uses.places.len() < PLACES {
+                    uses.places.push(span);
+                }
+            }
+            _ => entry.files.push(FileUses {
+                file,
+                count: 1,
+                places: vec![span],
+            }),
+        }
+    }
+
     /// Every label's count and places, in a fixed order.
     fn table(words: &Vocabulary) -> Vec<Row> {
         let mut rows: Vec<_> = words
@@ -893,25 +888,29 @@ mod tests {
             match &line.kind {
                 LineKind::Object(o) => {
                     if let Some(l) = o.label {
-                        each_use.add(Kind::Object, input.text(l), file, l);
+                        add(&mut each_use, Kind::Object, input.text(l), file, l);
                     }
                 }
                 LineKind::Motion(m) => {
                     if let Some(l) = input.syntax.motion(*m).label {
-                        each_use.add(Kind::Motion, input.text(l), file, l);
+                        add(&mut each_use, Kind::Motion, input.text(l), file, l);
                     }
                 }
                 LineKind::State(s) => {
                     if let Some(n) = s.name {
-                        each_use.add(Kind::State, input.text(n), file, n);
+                        add(&mut each_use, Kind::State, input.text(n), file, n);
                     }
                     match &s.value {
-                        Some(StateValue::Object { inner, .. }) => {
-                            each_use.add(Kind::Object, input.text(*inner), file, *inner)
-                        }
+                        Some(StateValue::Object { inner, .. }) => add(
+                            &mut each_use,
+                            Kind::Object,
+                            input.text(*inner),
+                            file,
+                            *inner,
+                        ),
                         Some(StateValue::Ingredients { items, .. }) => {
                             for &i in input.syntax.spans(*items) {
-                                each_use.add(Kind::Object, input.text(i), file, i);
+                                add(&mut each_use, Kind::Object, input.text(i), file, i);
                             }
                         }
                         _ => {}
