@@ -56,13 +56,9 @@ pub struct FileId(pub u32);
 pub struct Source {
     pub name: String,
     pub text: String,
-    /// The start of every [`LINE_STRIDE`]th line, built on first use (most files of a large
-    /// merge never need a line number). A line's start is found from the nearest of these by
-    /// a vectorised scan of fewer than [`LINE_STRIDE`] lines: a 16M-line file's index is 2 MB,
-    /// not the 64 MB of one offset a line.
-    line_marks: std::sync::OnceLock<Vec<u32>>,
-    /// The number of lines, counted once (buffers are sized from it).
-    line_count: usize,
+    /// The lines of the text, by blocks of bytes ([`LineBlocks`]): counted once, on all cores
+    /// for a large text, as the text arrives.
+    lines: LineBlocks,
     /// Byte offsets (in `text`) where invalid UTF-8 was replaced.
     pub invalid_utf8: Vec<Span>,
 }
@@ -72,9 +68,8 @@ impl Source {
         let text: String = text.into();
         Source {
             name: name.into(),
-            line_count: 1 + memchr::memchr_iter(b'\n', text.as_bytes()).count(),
+            lines: LineBlocks::new(text.as_bytes()),
             text,
-            line_marks: std::sync::OnceLock::new(),
             invalid_utf8: Vec::new(),
         }
     }
@@ -112,24 +107,25 @@ impl Source {
         source
     }
 
-    /// The start of every [`LINE_STRIDE`]th line, as 32 bits (spans are 32-bit too).
-    fn line_marks(&self) -> &[u32] {
-        self.line_marks
-            .get_or_init(|| line_marks(&self.text, self.line_count))
-    }
-
     /// The byte offset where the 0-based `line` starts; `None` past the last line.
     pub fn line_start(&self, line: usize) -> Option<usize> {
-        if line >= self.line_count {
+        if line >= self.line_count() {
             return None;
         }
-        let mark = self.line_marks()[line / LINE_STRIDE] as usize;
-        match line % LINE_STRIDE {
-            0 => Some(mark),
-            skip => memchr::memchr_iter(b'\n', &self.text.as_bytes()[mark..])
-                .nth(skip - 1)
-                .map(|newline| mark + newline + 1),
+        if line == 0 {
+            return Some(0);
         }
+        // The line starts after newline number `line - 1` (0-based): in the last block whose
+        // newlines before it are at most that many.
+        let newline = line - 1;
+        let before = &self.lines.newlines_before;
+        let block = before.partition_point(|&b| b as usize <= newline) - 1;
+        let from = block * LINE_BLOCK;
+        let bytes = self.text.as_bytes();
+        let to = (from + LINE_BLOCK).min(bytes.len());
+        memchr::memchr_iter(b'\n', &bytes[from..to])
+            .nth(newline - before[block] as usize)
+            .map(|at| from + at + 1)
     }
 
     /// The byte range of the 0-based `line` with its line ending; `None` past the last line.
@@ -140,22 +136,19 @@ impl Source {
         Some(start..end)
     }
 
-    /// The number of lines (a text without a newline is one line), without building the
-    /// index: for sizing buffers.
+    /// The number of lines (a text without a newline is one line).
     pub fn line_count(&self) -> usize {
-        self.line_count
+        self.lines.newlines + 1
     }
 
     /// 0-based line index of a byte offset (the last line for an offset past the end).
     pub fn line_index(&self, offset: usize) -> usize {
         let offset = offset.min(self.text.len());
-        let marks = self.line_marks();
-        // The last mark at or before `offset` (the first mark is 0), then the newlines
-        // between it and `offset`: fewer than a stride.
-        let block = marks.partition_point(|&m| m as usize <= offset).max(1) - 1;
-        let mark = marks[block] as usize;
-        block * LINE_STRIDE
-            + memchr::memchr_iter(b'\n', &self.text.as_bytes()[mark..offset]).count()
+        // The newlines before the offset's block, then those in the block before it.
+        let block = offset / LINE_BLOCK;
+        let from = block * LINE_BLOCK;
+        self.lines.newlines_before[block] as usize
+            + memchr::memchr_iter(b'\n', &self.text.as_bytes()[from..offset]).count()
     }
 
     /// 1-based line and 1-based column (in characters) of a byte offset.
@@ -188,21 +181,45 @@ impl Source {
     }
 }
 
-/// Lines between two entries of a [`Source`]'s line index.
-pub const LINE_STRIDE: usize = 32;
+/// The bytes of a block of a [`Source`]'s line index: a line is found from its block's count
+/// by a vectorised scan of at most this many bytes.
+pub const LINE_BLOCK: usize = 512;
 
-/// The start of every [`LINE_STRIDE`]th of the `count` lines of `text`, in a vector of its
-/// final size from the start.
-fn line_marks(text: &str, count: usize) -> Vec<u32> {
-    let mut marks = Vec::with_capacity(count.div_ceil(LINE_STRIDE));
-    marks.push(0);
-    marks.extend(
-        memchr::memchr_iter(b'\n', text.as_bytes())
-            .enumerate()
-            .filter(|(i, _)| (i + 1) % LINE_STRIDE == 0)
-            .map(|(_, newline)| (newline + 1) as u32),
-    );
-    marks
+/// Texts at least this large are counted on all cores.
+const PARALLEL_COUNT_BYTES: usize = 4 << 20;
+
+/// A text's line index: for each block of [`LINE_BLOCK`] bytes, the newlines before it. One
+/// vectorised count per block, independent of the others, so a large text is counted on all
+/// cores; 4 bytes a block (a 289 MB file's index is 2.3 MB) whatever the lines' lengths.
+#[derive(Debug, Clone)]
+struct LineBlocks {
+    /// One entry per block, and one for the end of the text.
+    newlines_before: Vec<u32>,
+    newlines: usize,
+}
+
+impl LineBlocks {
+    fn new(bytes: &[u8]) -> LineBlocks {
+        use rayon::prelude::*;
+        let count = |block: &[u8]| memchr::memchr_iter(b'\n', block).count() as u32;
+        let counts: Vec<u32> = if bytes.len() >= PARALLEL_COUNT_BYTES {
+            bytes.par_chunks(LINE_BLOCK).map(count).collect()
+        } else {
+            bytes.chunks(LINE_BLOCK).map(count).collect()
+        };
+        let mut newlines_before = Vec::with_capacity(counts.len() + 1);
+        let mut newlines = 0usize;
+        newlines_before.push(0);
+        for c in counts {
+            newlines += c as usize;
+            // Positions are 32-bit, and so is any count of newlines in them.
+            newlines_before.push(newlines as u32);
+        }
+        LineBlocks {
+            newlines_before,
+            newlines,
+        }
+    }
 }
 
 /// All sources of one run, addressed by [`FileId`]; diagnostics point into it.
@@ -297,24 +314,21 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceDb {
 
 #[cfg(test)]
 mod line_index_tests {
-    use super::{LINE_STRIDE, Source};
+    use super::{LINE_BLOCK, Source};
 
     /// Every offset's line and every line's range, against a plain scan, for texts of a few
-    /// strides with and without a last newline, empty lines and CRLF.
+    /// blocks with and without a last newline, empty lines, CRLF, and lines longer than a
+    /// block (blocks without a newline).
     #[test]
-    fn the_sparse_index_agrees_with_a_scan() {
-        for lines in [
-            0,
-            1,
-            LINE_STRIDE - 1,
-            LINE_STRIDE,
-            LINE_STRIDE + 1,
-            3 * LINE_STRIDE + 5,
-        ] {
+    fn the_block_index_agrees_with_a_scan() {
+        for lines in [0, 1, 31, 32, 33, 200, 701] {
             for last_newline in [false, true] {
                 let mut text = String::new();
                 for i in 0..lines {
                     text.push_str(&"é".repeat(i % 3));
+                    if i % 97 == 3 {
+                        text.push_str(&"x".repeat(LINE_BLOCK * (1 + i % 3) + i % 7));
+                    }
                     text.push_str(if i % 5 == 0 { "\r\n" } else { "\n" });
                 }
                 if !last_newline {

@@ -32,7 +32,7 @@ impl Part {
 /// does. A part ends after a line that is exactly `//` and the next begins with an `O⇥` line,
 /// so no unit is cut, the next part starts with a unit that has an object (an empty unit at a
 /// part's start would escape the empty-unit rule), and the line grouping state after a `//`
-/// is the state at a part's start. One pass, `memchr` for newlines: linear in the text.
+/// is the state at a part's start. One `memmem` pass for the cuts: linear in the text.
 ///
 /// In a file with a three-part time (`a:b:c`) whether it means `h:mm:ss` or `m:ss:cc` is
 /// decided by the majority of the whole file's times ([`Notation`]): the parts of such a file
@@ -65,21 +65,17 @@ fn cut(source: &Source, target: usize) -> Vec<Part> {
     let mut parts = Vec::with_capacity(bytes.len() / target + 1);
     let mut start = 0;
     let mut first_line = 0;
-    // Lines are counted only up to each cut, one memchr pass over the part.
-    let mut counted_to = 0;
-    let mut lines_before = 0;
     while bytes.len() - start > target {
         let Some(cut) = next_cut(bytes, start + target) else {
             break;
         };
-        lines_before += memchr::memchr_iter(b'\n', &bytes[counted_to..cut]).count();
-        counted_to = cut;
         parts.push(Part {
             bytes: start..cut,
             first_line,
             notation: None,
         });
-        first_line = lines_before;
+        // The source's line index counts the lines before the cut.
+        first_line = source.line_index(cut);
         start = cut;
     }
     parts.push(Part {
