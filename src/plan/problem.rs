@@ -12,7 +12,6 @@
 //! everything else must match exactly.
 
 use crate::model::{FunctionalUnit, Network, Object, ObjectId, Relation, Symbol};
-use rustc_hash::FxHashMap;
 use std::sync::OnceLock;
 
 /// One way to make objects: a unit, or an alias (`U (contains {x})` is had when `x (…, in [U])`
@@ -22,12 +21,16 @@ pub struct Step {
     /// Index into `network.units`; `None` for an alias, which is no unit and costs nothing.
     pub unit: Option<usize>,
     /// Distinct needed objects (container rule applied); an alias needs its one content.
-    pub needs: Vec<ObjectId>,
+    pub needs: Objects,
     /// Distinct output objects.
-    pub makes: Vec<ObjectId>,
+    pub makes: Objects,
     /// The outputs it can be used to make: `makes` less what it needs itself.
-    pub produces: Vec<ObjectId>,
+    pub produces: Objects,
 }
+
+/// A step's objects: up to four (most units' sides, every alias's) in the 24 bytes a `Vec`
+/// takes, so most of a million steps' lists are no allocation of their own.
+pub type Objects = smallvec::SmallVec<[ObjectId; 4]>;
 
 impl Step {
     pub fn is_alias(&self) -> bool {
@@ -184,11 +187,11 @@ impl<'n> Problem<'n> {
             .enumerate()
             .with_min_len(4_096)
             .map(|(index, unit)| {
-                let mut needs: Vec<ObjectId> = unit.input_ids().collect();
+                let mut needs: Objects = unit.input_ids().collect();
                 needs.sort_unstable();
                 needs.dedup();
                 let needs = apply_container_rule(network, words, needs);
-                let mut makes: Vec<ObjectId> = unit.output_ids().collect();
+                let mut makes: Objects = unit.output_ids().collect();
                 makes.sort_unstable();
                 makes.dedup();
                 // A unit never counts as a way to make what it needs itself.
@@ -205,56 +208,83 @@ impl<'n> Problem<'n> {
                 }
             })
             .collect();
-        // Aliases: every `x (…, in [U])` of the network makes `U (contains {x})`.
-        let mut inside: FxHashMap<(Symbol, Symbol), Vec<ObjectId>> = FxHashMap::default();
-        for (id, object) in network.objects.iter() {
-            for container in words.containers(object) {
-                inside
-                    .entry((object.label, container))
-                    .or_default()
-                    .push(id);
-            }
-        }
+        // Aliases: every `x (…, in [U])` of the network makes `U (contains {x})`. The objects
+        // in a container, as (label, container, object) sorted, for a binary search each: built
+        // and read on all cores, where a map of lists would be filled on one.
+        let ids = || (0..objects as u32).into_par_iter().map(ObjectId);
+        let mut inside: Vec<(Symbol, Symbol, ObjectId)> = ids()
+            .with_min_len(4_096)
+            .flat_map_iter(|id| {
+                let object = network.object(id);
+                words
+                    .containers(object)
+                    .map(move |container| (object.label, container, id))
+            })
+            .collect();
+        inside.par_sort_unstable();
+        let inside = &inside;
+        // Each alias (the object it makes, its content), in the order of the objects made and
+        // then of the contents: the order one pass over the objects gives.
+        let aliases: Vec<(ObjectId, ObjectId)> = ids()
+            .with_min_len(4_096)
+            .flat_map_iter(|id| {
+                let object = network.object(id);
+                let found = words.single_content(object).map_or(&[][..], |x| {
+                    let key = (x, object.label);
+                    let from = inside.partition_point(|&(l, c, _)| (l, c) < key);
+                    let to = from + inside[from..].partition_point(|&(l, c, _)| (l, c) == key);
+                    &inside[from..to]
+                });
+                found.iter().map(move |&(_, _, content)| (id, content))
+            })
+            .collect();
         let mut present = vec![false; objects];
         for &k in kitchen {
             present[k.0 as usize] = true;
         }
-        let mut from_kitchen = Vec::new();
-        for (id, object) in network.objects.iter() {
-            let Some(x) = words.single_content(object) else {
-                continue;
-            };
-            for &content in inside.get(&(x, object.label)).into_iter().flatten() {
-                if present[content.0 as usize] {
-                    from_kitchen.push(id);
-                }
-                // An alias needs its content, never what it makes (the two differ in label
-                // or states): it produces what it makes.
-                steps.push(Step {
-                    unit: None,
-                    needs: vec![content],
-                    makes: vec![id],
-                    produces: if content == id { Vec::new() } else { vec![id] },
-                });
-            }
-        }
+        // An alias of an item the kitchen has is had too (after all are known: the kitchen as
+        // given decides, not the aliases found so far).
+        let from_kitchen: Vec<ObjectId> = aliases
+            .iter()
+            .filter(|&&(_, content)| present[content.0 as usize])
+            .map(|&(id, _)| id)
+            .collect();
+        // An alias needs its content, never what it makes (the two differ in label or states):
+        // it produces what it makes.
+        steps.par_extend(aliases.par_iter().map(|&(id, content)| Step {
+            unit: None,
+            needs: smallvec::smallvec![content],
+            makes: smallvec::smallvec![id],
+            produces: if content == id {
+                Objects::new()
+            } else {
+                smallvec::smallvec![id]
+            },
+        }));
         for id in from_kitchen {
             present[id.0 as usize] = true;
         }
-        let producers = Lists::build(objects, |add| {
-            for (index, step) in steps.iter().enumerate() {
-                for &o in &step.produces {
-                    add(o.0 as usize, index as u32);
-                }
-            }
-        });
-        let consumers = Lists::build(objects, |add| {
-            for (index, step) in steps.iter().enumerate() {
-                for &o in &step.needs {
-                    add(o.0 as usize, index as u32);
-                }
-            }
-        });
+        let steps_ref = &steps;
+        let (producers, consumers) = rayon::join(
+            || {
+                Lists::build(objects, |add| {
+                    for (index, step) in steps_ref.iter().enumerate() {
+                        for &o in &step.produces {
+                            add(o.0 as usize, index as u32);
+                        }
+                    }
+                })
+            },
+            || {
+                Lists::build(objects, |add| {
+                    for (index, step) in steps_ref.iter().enumerate() {
+                        for &o in &step.needs {
+                            add(o.0 as usize, index as u32);
+                        }
+                    }
+                })
+            },
+        );
         Problem {
             network,
             steps,
@@ -304,7 +334,7 @@ impl<'n> Problem<'n> {
 /// Drops from `needs` each container `U (contains {x1,…,xn})` with no other state whose every
 /// `xi` is also needed as an object labelled `xi` in `[U]`: the unit describes it by its
 /// contents.
-fn apply_container_rule(network: &Network, words: Words, needs: Vec<ObjectId>) -> Vec<ObjectId> {
+fn apply_container_rule(network: &Network, words: Words, needs: Objects) -> Objects {
     // Nothing to drop unless some need is a container of contents only.
     if !needs
         .iter()
