@@ -370,8 +370,10 @@ pub fn print(run: &LintRun, args: &LintArgs, console: &mut Console) -> CommandRe
     Ok(Status::findings_if(report.fails(args.deny.is_some())))
 }
 
-/// `foon lint`: [`check`], then [`print`].
+/// `foon lint`: [`check`], then [`print`]; the run is freed off this thread.
 pub fn run(args: &LintArgs, console: &mut Console) -> CommandResult {
     let run = check(args)?;
-    print(&run, args, console)
+    let status = print(&run, args, console);
+    super::dispose::dispose(run);
+    status
 }

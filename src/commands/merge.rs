@@ -227,9 +227,9 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
             count(other, "other lint warning", "other lint warnings")
         );
     }
-    // The process ends next: freeing millions of units and the input text one by one would
-    // only delay the exit (a tenth of a second at 1M units).
-    std::mem::forget((merged, db));
+    // Freeing millions of units and the input text one by one would only delay the exit (a
+    // tenth of a second at 1M units).
+    super::dispose::dispose((merged, db));
     Ok(Status::Success)
 }
 

@@ -596,6 +596,17 @@ pub fn plan_each(
     if args.algorithm == AlgorithmChoice::All {
         console.out(&(comparison_table(&table) + "\n"))?;
     }
+    // Freeing a large network's graph and units would only delay the exit (a tenth of a
+    // second at 1M units): freed off this thread.
+    let crate::plan::Problem {
+        steps,
+        producers,
+        consumers,
+        kitchen,
+        ..
+    } = problem;
+    super::dispose::dispose((steps, producers, consumers, kitchen, reach));
+    super::dispose::dispose(planner);
     Ok(exit)
 }
 

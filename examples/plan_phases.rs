@@ -1,0 +1,54 @@
+//! Where the time of `foon plan --network NET --kitchen K` goes before and after the search:
+//! reading and merging the network, building the planner, the planning graph and its
+//! fixpoint, and freeing them: `cargo run --release --example plan_phases -- NET KITCHEN`.
+
+/// The allocator of the `foon` binary, so the numbers are the binary's.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+use std::time::Instant;
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let net = std::path::PathBuf::from(args.next().expect("a network"));
+    let kitchen_path = std::path::PathBuf::from(args.next().expect("a kitchen"));
+    let t = Instant::now();
+    let mut db = foon::SourceDb::new();
+    db.add(foon::workspace::read_source(&net).expect("readable"));
+    let read = t.elapsed();
+    let t = Instant::now();
+    let options = foon::merge::MergeOptions {
+        skip_invalid: true,
+        skip_vocabulary: true,
+        ..Default::default()
+    };
+    let merged = foon::merge::merge(&db, &options).expect("merges");
+    let merge = t.elapsed();
+    let t = Instant::now();
+    drop(db);
+    let network = merged.network;
+    drop((merged.sources, merged.diagnostics));
+    let free_text = t.elapsed();
+    let kitchen_source = foon::workspace::read_source(&kitchen_path).expect("kitchen");
+    let kitchen = match foon::json::objects::read_list(&kitchen_source, foon::FileId(0)) {
+        foon::json::objects::ObjectList::Read { records, .. } => records,
+        _ => panic!("not a kitchen"),
+    };
+    let t = Instant::now();
+    let planner = foon::plan::planner::Planner::new(network, vec!["net".into()], &kitchen, None);
+    let new = t.elapsed();
+    let t = Instant::now();
+    let problem = planner.problem();
+    let graph = t.elapsed();
+    let t = Instant::now();
+    let reach = foon::plan::Reach::compute(&problem);
+    let fixpoint = t.elapsed();
+    let t = Instant::now();
+    drop(reach);
+    drop(problem);
+    drop(planner);
+    let free = t.elapsed();
+    println!(
+        "read {read:.2?}  merge {merge:.2?}  free text {free_text:.2?}  planner {new:.2?}  graph {graph:.2?}  fixpoint {fixpoint:.2?}  free {free:.2?}"
+    );
+}
