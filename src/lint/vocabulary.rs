@@ -331,8 +331,8 @@ impl Vocabulary {
     }
 
     /// The pairs (label, other) of the sorted `labels` that differ by one character more or
-    /// less or by one slip (the tests of [`Vocabulary::more_frequent`]), by the labels'
-    /// numbers, sorted. `variants` is the deletion index sorted by hash: two labels with a
+    /// less or by one slip (the tests of [`Vocabulary::more_frequent`]), where `other` is
+    /// [`more_used`] (no other is ever suggested), by the labels' numbers, sorted. `variants` is the deletion index sorted by hash: two labels with a
     /// variant in common (or with variants of one hash, which the exact tests turn away) are
     /// neighbours in it, so one pass over its runs of equal hashes finds every pair that
     /// looking up each label's variants would, without a lookup per variant (a cache miss
@@ -379,8 +379,14 @@ impl Vocabulary {
                     let run = &piece[start..end];
                     if run.len() > 1 {
                         for &(_, a) in run.iter().filter(|&&(_, a)| asks(a)) {
+                            let used = labels[a as usize].1;
                             for &(_, b) in run {
-                                if a != b && self.near(kind, labels, lengths, a, b) {
+                                // Only a more used label is ever suggested: the counts first,
+                                // and the text tests only for the pairs that pass them.
+                                if a != b
+                                    && more_used(labels[b as usize].1, used)
+                                    && self.near(kind, labels, lengths, a, b)
+                                {
                                     found.push((a, b));
                                 }
                             }
@@ -455,18 +461,16 @@ impl Vocabulary {
         if length >= 6 {
             // The same letters with a doubled one moved: `cinammon` for `cinnamon`.
             let squeezed = squeeze(label);
-            candidates.extend(
-                index
-                    .get(&index.by_squeeze, text_hash(&squeezed))
-                    .filter(|(o, _)| o.chars().count() == length && squeeze(o) == squeezed),
-            );
+            candidates.extend(index.get(&index.by_squeeze, text_hash(&squeezed)).filter(
+                |(o, e)| {
+                    more_used(e, entry) && o.chars().count() == length && squeeze(o) == squeezed
+                },
+            ));
         }
         candidates
             .into_iter()
             .filter(|(c, _)| *c != label)
-            // More uses, and in at least as many files: a label most files write (`tongs` in 50
-            // files, `tong` 162 times in fewer) is the convention, not a slip.
-            .filter(|(_, e)| e.count > entry.count && e.files.len() >= entry.files.len())
+            .filter(|(_, e)| more_used(e, entry))
             .max_by(|a, b| a.1.count.cmp(&b.1.count).then(b.0.cmp(a.0)))
     }
 
@@ -480,6 +484,13 @@ impl Vocabulary {
             .collect();
         b.files.iter().any(|u| files.contains(&u.file))
     }
+}
+
+/// Whether `candidate` may be suggested for a label used as `entry` says: more uses, and in at
+/// least as many files (a label most files write, `tongs` in 50 files, `tong` 162 times in
+/// fewer, is the convention, not a slip).
+fn more_used(candidate: &Entry, entry: &Entry) -> bool {
+    candidate.count > entry.count && candidate.files.len() >= entry.files.len()
 }
 
 /// The F961 of `label` in the file of `uses`, pointing to the more frequent `better`.
@@ -843,6 +854,125 @@ mod tests {
             .collect();
         rows.sort_by(|a, b| (a.0, &a.1).cmp(&(b.0, &b.1)));
         rows
+    }
+
+    /// F961's suggestions, from the deletion index, its runs and the count filter before the
+    /// text tests, against every pair of labels tried one by one with the rule's tests (a
+    /// plural ending, `near`, a moved doubled letter; then more uses in as many files): on
+    /// random vocabularies of variants of a few words, counts and files, some files videos.
+    #[test]
+    fn suggestions_agree_with_trying_every_pair() {
+        let words = [
+            "cinnamon",
+            "drinking glass",
+            "tomato",
+            "butter",
+            "raman",
+            "ab",
+        ];
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = |n: usize| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % n as u64) as usize
+        };
+        let mut suggested = 0;
+        for round in 0..300 {
+            let mut vocabulary = Vocabulary::default();
+            let mut labels: Vec<String> = Vec::new();
+            for _ in 0..12 {
+                let mut chars: Vec<char> = words[next(words.len())].chars().collect();
+                match next(6) {
+                    0 => {
+                        let at = next(chars.len() + 1);
+                        chars.insert(at, ['a', 'e', 'n', 's'][next(4)]);
+                    }
+                    1 if chars.len() > 1 => {
+                        chars.remove(next(chars.len()));
+                    }
+                    2 if chars.len() > 1 => {
+                        let at = next(chars.len() - 1);
+                        chars.swap(at, at + 1);
+                    }
+                    3 => {
+                        let at = next(chars.len());
+                        chars[at] = ['a', 'e', 'i', 'o', 'u'][next(5)];
+                    }
+                    4 => chars.push('s'),
+                    _ => {}
+                }
+                labels.push(chars.into_iter().collect());
+            }
+            for (i, label) in labels.iter().enumerate() {
+                let kind = if i % 5 == 4 {
+                    Kind::State
+                } else {
+                    Kind::Object
+                };
+                for _ in 0..1 + next(4) {
+                    let file = FileId(next(3) as u32);
+                    let at = (round * 1000 + i * 10) as usize;
+                    add(
+                        &mut vocabulary,
+                        kind,
+                        label,
+                        file,
+                        Span::new(at, at + label.len()),
+                    );
+                }
+            }
+            if next(2) == 0 {
+                vocabulary.videos.insert(FileId(next(3) as u32));
+            }
+            let mut found: Vec<(String, String, String)> = Vec::new();
+            let mut diagnostics = Vec::new();
+            vocabulary.check(&mut diagnostics);
+            for d in &diagnostics {
+                let quoted: Vec<&str> = d.message.split('`').collect();
+                let noun = quoted[0].trim().to_string();
+                found.push((noun, quoted[1].to_string(), quoted[3].to_string()));
+            }
+            found.sort();
+            found.dedup();
+            // Every pair, one by one.
+            let mut want: Vec<(String, String, String)> = Vec::new();
+            for kind in [Kind::Object, Kind::State, Kind::Motion] {
+                let map = &vocabulary.labels[kind as usize];
+                let mut sorted: Vec<(&str, &Entry)> = map.iter().map(|(l, e)| (&**l, e)).collect();
+                sorted.sort_by(|a, b| a.0.cmp(b.0));
+                let lengths: Vec<usize> = sorted.iter().map(|(l, _)| char_count(l)).collect();
+                for (a, &(label, entry)) in sorted.iter().enumerate() {
+                    let plurals = plural_forms(label);
+                    let length = lengths[a];
+                    let best = sorted
+                        .iter()
+                        .enumerate()
+                        .filter(|&(b, &(other, _))| {
+                            other != label
+                                && (plurals.iter().any(|p| p == other)
+                                    || vocabulary.near(kind, &sorted, &lengths, a as u32, b as u32)
+                                    || (length >= 6
+                                        && lengths[b] == length
+                                        && squeeze(other) == squeeze(label)))
+                        })
+                        .map(|(_, &candidate)| candidate)
+                        .filter(|(_, e)| more_used(e, entry))
+                        .max_by(|x, y| x.1.count.cmp(&y.1.count).then(y.0.cmp(x.0)));
+                    if let Some((better, _)) = best {
+                        let noun = kind.noun().to_string();
+                        want.push((noun, label.to_string(), better.to_string()));
+                    }
+                }
+            }
+            want.sort();
+            suggested += want.len();
+            assert_eq!(found, want, "round {round}");
+        }
+        assert!(
+            suggested > 200,
+            "only {suggested} suggestions: the test tests little"
+        );
     }
 
     /// Counting by the symbols lowering noted gives what counting each use by its text gives
