@@ -912,7 +912,7 @@ mod tests {
                 };
                 for _ in 0..1 + next(4) {
                     let file = FileId(next(3) as u32);
-                    let at = (round * 1000 + i * 10) as usize;
+                    let at = round * 1000 + i * 10;
                     add(
                         &mut vocabulary,
                         kind,
