@@ -71,10 +71,14 @@ fn bench(c: &mut Criterion) {
             BatchSize::PerIteration,
         )
     });
-    group.bench_function("line index (built on first use)", |b| {
+    // The index is built with the source (newlines counted per block, on all cores).
+    group.bench_function("source with its line index, and one lookup", |b| {
         b.iter_batched(
-            || Source::new("synthetic.txt", source.text.clone()),
-            |source| black_box(source.line_index(source.text.len())),
+            || source.text.clone(),
+            |text| {
+                let source = Source::new("synthetic.txt", text);
+                black_box(source.line_index(source.text.len()))
+            },
             BatchSize::PerIteration,
         )
     });
