@@ -154,11 +154,12 @@ fn replace(
                 .or_else(|_| std::os::unix::fs::fchown(file, None, Some(metadata.gid())));
             file.set_permissions(metadata.permissions())?;
         }
-        {
-            let mut out = io::BufWriter::with_capacity(1 << 20, file);
-            write(&mut out)?;
-            out.flush()?;
-        }
+        let mut out =
+            io::BufWriter::with_capacity(1 << 20, super::early_sync::EarlySync::new(file));
+        write(&mut out)?;
+        out.flush()?;
+        let early = out.into_inner().map_err(|e| e.into_error())?;
+        early.finish()?;
         file.sync_all()
     })();
     let result = result.and_then(|()| temp.persist(target).map(drop).map_err(|e| e.error));

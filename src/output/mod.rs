@@ -4,6 +4,7 @@
 pub mod atomic;
 pub mod concise;
 pub mod diff;
+pub mod early_sync;
 pub mod file_name;
 pub mod full_message;
 pub mod github;
