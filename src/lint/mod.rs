@@ -810,7 +810,11 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
     vocabulary.check(&mut diagnostics);
     motion_typos::join_parts(&mut diagnostics);
     one_finding_per_motion_typo(&mut diagnostics);
-    diagnostics.sort_by_key(|d| (d.file, d.span.start, d.span.end, d.code()));
+    // Stable, on all cores: the order of one sequential stable sort.
+    {
+        use rayon::prelude::*;
+        diagnostics.par_sort_by_key(|d| (d.file, d.span.start, d.span.end, d.code()));
+    }
     allow::apply_all(db, &allows, &mut diagnostics);
     LintReport {
         diagnostics,
