@@ -55,6 +55,13 @@ pub fn split(source: &Source, target: usize) -> Vec<Part> {
     parts
 }
 
+/// The lines after which a part's cut is looked for, if its bytes have not reached the target
+/// first: a part's syntax tree and model cost by the line, so a file of short lines (a chain
+/// of one-object units, 7 bytes a line) cut by bytes alone would make parts of 150,000 lines a
+/// MiB, 50 MB each while in flight (a 62 MB file of them peaked at 1.2 GB). An ordinary network
+/// (19 bytes a line) reaches a MiB first.
+pub const PART_LINES: usize = 1 << 16;
+
 /// The cuts of [`split`].
 fn cut(source: &Source, target: usize) -> Vec<Part> {
     let bytes = source.text.as_bytes();
@@ -66,7 +73,12 @@ fn cut(source: &Source, target: usize) -> Vec<Part> {
     let mut start = 0;
     let mut first_line = 0;
     while bytes.len() - start > target {
-        let Some(cut) = next_cut(bytes, start + target) else {
+        // At most `target` bytes or PART_LINES lines before the cut is looked for, whichever
+        // comes first.
+        let by_lines = source
+            .line_start(first_line + PART_LINES)
+            .unwrap_or(bytes.len());
+        let Some(cut) = next_cut(bytes, (start + target).min(by_lines)) else {
             break;
         };
         parts.push(Part {
