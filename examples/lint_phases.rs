@@ -6,34 +6,31 @@
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
+
+/// What `f` gives, and how long it took.
+fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration) {
+    let t = Instant::now();
+    let value = f();
+    (value, t.elapsed())
+}
 
 fn main() {
     let path = std::path::PathBuf::from(std::env::args().nth(1).expect("a file"));
-    let t = Instant::now();
-    let source = foon::workspace::read_source(&path).expect("readable");
-    let read = t.elapsed();
+    let (source, read) = timed(|| foon::workspace::read_source(&path).expect("readable"));
     let mut db = foon::SourceDb::new();
-    db.add(source);
-    let t = Instant::now();
-    let parts = foon::lint::LintOptions::default()
-        .parts(db.get(foon::FileId(0)))
-        .len();
-    let split = t.elapsed();
-    let t = Instant::now();
-    let report = foon::lint::lint_with(&db, &foon::lint::LintOptions::default());
-    let lint = t.elapsed();
-    let t = Instant::now();
-    let mut console = foon::commands::Console::captured();
-    console
-        .diagnostics(&db, &report.diagnostics)
-        .expect("rendered");
-    let render = t.elapsed();
-    let t = Instant::now();
-    drop(console);
-    drop(report);
-    drop(db);
-    let free = t.elapsed();
+    let file = db.add(source);
+    let options = foon::lint::LintOptions::default();
+    let (parts, split) = timed(|| options.parts(db.get(file)).len());
+    let (report, lint) = timed(|| foon::lint::lint_with(&db, &options));
+    let (console, render) = timed(|| {
+        let mut console = foon::commands::Console::captured();
+        console
+            .diagnostics(&db, &report.diagnostics)
+            .expect("rendered");
+        console
+    });
+    let ((), free) = timed(|| drop((console, report, db)));
     println!(
         "read {read:.2?}  split ({parts} parts) {split:.2?}  lint {lint:.2?}  render {render:.2?}  free {free:.2?}"
     );

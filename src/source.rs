@@ -165,15 +165,15 @@ impl Source {
 
     /// Byte offset of a 1-based line and column (in characters); clamps to the text.
     pub fn offset_of(&self, line: usize, column: usize) -> usize {
-        let Some(start) = self.line_start(line.saturating_sub(1)) else {
+        let Some(range) = self.line_range(line.saturating_sub(1)) else {
             return self.text.len();
         };
-        let rest = &self.text[start..];
-        let end_of_line = rest.find('\n').unwrap_or(rest.len());
-        rest[..end_of_line]
-            .char_indices()
+        let start = range.start;
+        let text = &self.text[range];
+        let line = text.strip_suffix('\n').unwrap_or(text);
+        line.char_indices()
             .nth(column.saturating_sub(1))
-            .map_or(start + end_of_line, |(i, _)| start + i)
+            .map_or(start + line.len(), |(i, _)| start + i)
     }
 
     pub fn slice(&self, span: Span) -> &str {

@@ -5,7 +5,7 @@
 
 use std::fs::File;
 use std::io::{self, Write};
-use std::sync::mpsc::{SyncSender, TrySendError, sync_channel};
+use std::sync::mpsc::{SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
 /// Bytes written between two early flushes.
@@ -48,11 +48,9 @@ impl<'f> EarlySync<'f> {
             self.helper = Some((asks, helper));
         }
         if let Some((asks, _)) = &self.helper {
-            match asks.try_send(()) {
-                Ok(()) | Err(TrySendError::Full(())) => {}
-                // The helper stopped at an error: `finish` reports it.
-                Err(TrySendError::Disconnected(())) => {}
-            }
+            // Full: a flush is still running. Disconnected: the helper stopped at an error,
+            // which `finish` reports.
+            let _ = asks.try_send(());
         }
         Ok(())
     }

@@ -68,19 +68,27 @@ pub struct Lists {
 }
 
 impl Lists {
-    /// The lists of `count` objects from `(object, step)` pairs, each list in the order given.
-    fn build(count: usize, pairs: impl Fn(&mut dyn FnMut(usize, u32))) -> Lists {
+    /// For each of `count` objects, the steps whose `side` (what they produce, or need) holds
+    /// it, in step order.
+    fn build(count: usize, steps: &[Step], side: impl Fn(&Step) -> &[ObjectId]) -> Lists {
         let mut starts = vec![0u32; count + 1];
-        pairs(&mut |o, _| starts[o + 1] += 1);
+        for step in steps {
+            for &o in side(step) {
+                starts[o.0 as usize + 1] += 1;
+            }
+        }
         for o in 0..count {
             starts[o + 1] += starts[o];
         }
         let mut next = starts[..count].to_vec();
         let mut items = vec![0u32; starts[count] as usize];
-        pairs(&mut |o, step| {
-            items[next[o] as usize] = step;
-            next[o] += 1;
-        });
+        for (index, step) in steps.iter().enumerate() {
+            for &o in side(step) {
+                let o = o.0 as usize;
+                items[next[o] as usize] = index as u32;
+                next[o] += 1;
+            }
+        }
         Lists { starts, items }
     }
 
@@ -264,26 +272,9 @@ impl<'n> Problem<'n> {
         for id in from_kitchen {
             present[id.0 as usize] = true;
         }
-        let steps_ref = &steps;
         let (producers, consumers) = rayon::join(
-            || {
-                Lists::build(objects, |add| {
-                    for (index, step) in steps_ref.iter().enumerate() {
-                        for &o in &step.produces {
-                            add(o.0 as usize, index as u32);
-                        }
-                    }
-                })
-            },
-            || {
-                Lists::build(objects, |add| {
-                    for (index, step) in steps_ref.iter().enumerate() {
-                        for &o in &step.needs {
-                            add(o.0 as usize, index as u32);
-                        }
-                    }
-                })
-            },
+            || Lists::build(objects, &steps, |step| &step.produces),
+            || Lists::build(objects, &steps, |step| &step.needs),
         );
         Problem {
             network,
