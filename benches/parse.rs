@@ -74,7 +74,7 @@ fn bench(c: &mut Criterion) {
     // The index is built with the source (newlines counted per block, on all cores).
     group.bench_function("source with its line index, and one lookup", |b| {
         b.iter_batched(
-            || source.text.clone(),
+            || source.text.to_string(),
             |text| {
                 let source = Source::new("synthetic.txt", text);
                 black_box(source.line_index(source.text.len()))

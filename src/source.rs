@@ -1,7 +1,10 @@
 //! Source files and positions: the one module every stage shares for turning byte offsets into
 //! lines and columns.
 
+mod text;
+
 use std::ops::Range;
+pub use text::SourceText;
 
 /// A byte range in one source text. Half-open, like `Range<usize>`, but `Copy` and small.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, PartialOrd, Ord)]
@@ -55,7 +58,7 @@ pub struct FileId(pub u32);
 #[derive(Debug, Clone)]
 pub struct Source {
     pub name: String,
-    pub text: String,
+    pub text: SourceText,
     /// The lines of the text, by blocks of bytes ([`LineBlocks`]): counted once, on all cores
     /// for a large text, as the text arrives.
     lines: LineBlocks,
@@ -65,12 +68,24 @@ pub struct Source {
 
 impl Source {
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Source {
-        let text: String = text.into();
+        Source::of_text(name.into(), SourceText::from(text.into()))
+    }
+
+    fn of_text(name: String, text: SourceText) -> Source {
         Source {
-            name: name.into(),
+            name,
             lines: LineBlocks::new(text.as_bytes()),
             text,
             invalid_utf8: Vec::new(),
+        }
+    }
+
+    /// A source of a mapped file ([`SourceText::mapped`]); one that is not UTF-8 is copied,
+    /// lossily converted, as [`Source::from_bytes`] does.
+    pub fn from_map(name: impl Into<String>, map: memmap2::Mmap) -> Source {
+        match SourceText::mapped(map) {
+            Ok(text) => Source::of_text(name.into(), text),
+            Err(map) => Source::from_invalid(name.into(), &map),
         }
     }
 

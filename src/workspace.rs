@@ -143,13 +143,39 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
 /// is read; a stream (`/dev/zero`, a pipe) stops being read at the limit.
 pub const MAX_INPUT: u64 = u32::MAX as u64;
 
-/// Reads one file as a source named by its path.
-pub fn read_source(path: &Path) -> Result<Source, InputError> {
-    read_source_limited(path, MAX_INPUT)
+/// How the text of a large regular file is held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reading {
+    /// Copied into memory of its own: for a source held while others may change the file (the
+    /// language server's, one that is rewritten in place by `--fix --force`).
+    Copy,
+    /// Mapped from the page cache when it is at least [`MAP_BYTES`] ([`SourceText`]): for a
+    /// command that reads its inputs, writes a new file and ends.
+    ///
+    /// [`SourceText`]: crate::source::SourceText
+    Map,
 }
 
-/// [`read_source`] with a smaller limit than [`MAX_INPUT`] (for tests).
-pub fn read_source_limited(path: &Path, limit: u64) -> Result<Source, InputError> {
+/// A regular file at least this large is mapped by [`Reading::Map`]: below it the copy is
+/// cheap, and a part-sized file has no pages to give back early.
+pub const MAP_BYTES: u64 = 32 << 20;
+
+/// Reads one file as a source named by its path.
+pub fn read_source(path: &Path) -> Result<Source, InputError> {
+    read_source_limited(path, MAX_INPUT, Reading::Copy)
+}
+
+/// [`read_source`], mapping a large regular file when `reading` says so.
+pub fn read_source_as(path: &Path, reading: Reading) -> Result<Source, InputError> {
+    read_source_limited(path, MAX_INPUT, reading)
+}
+
+/// [`read_source_as`] with a smaller limit than [`MAX_INPUT`] (for tests).
+pub fn read_source_limited(
+    path: &Path,
+    limit: u64,
+    reading: Reading,
+) -> Result<Source, InputError> {
     let fail = |error: std::io::Error| InputError {
         path: path.to_path_buf(),
         error,
@@ -167,6 +193,13 @@ pub fn read_source_limited(path: &Path, limit: u64) -> Result<Source, InputError
     if metadata.len() > limit {
         return Err(too_large());
     }
+    if reading == Reading::Map
+        && metadata.is_file()
+        && metadata.len() >= MAP_BYTES
+        && let Some(source) = map_source(path, &file, metadata.len())
+    {
+        return Ok(source);
+    }
     if metadata.is_file()
         && metadata.len() >= PARALLEL_READ_BYTES
         && let Some(bytes) = read_in_pieces(&file, metadata.len() as usize)
@@ -180,6 +213,19 @@ pub fn read_source_limited(path: &Path, limit: u64) -> Result<Source, InputError
         metadata.len() as usize,
         limit,
     )
+}
+
+/// The source of a regular file of `len` bytes, mapped; `None` when it cannot be mapped or is
+/// not `len` bytes long any more (the caller then reads it, which reports what is wrong).
+fn map_source(path: &Path, file: &std::fs::File, len: u64) -> Option<Source> {
+    // SAFETY: the mapping is read-only; what a change of the file while it is mapped does is
+    // what `SourceText` documents, and `Reading::Map` is only for runs that never change it.
+    let map = unsafe { memmap2::Mmap::map(file) }.ok()?;
+    if map.len() as u64 != len {
+        return None;
+    }
+    let source = Source::from_map(path.display().to_string(), map);
+    (source.text.len() as u64 <= MAX_INPUT).then_some(source)
 }
 
 /// A regular file at least this large is read by several threads at once.
@@ -275,11 +321,20 @@ pub fn read_sources(paths: &[PathBuf]) -> Result<SourceDb, InputError> {
 /// Reads `files` in parallel into a database in the order given, calling `progress` after each
 /// file. The first file that cannot be read (in that order) is the error.
 pub fn read_files(files: &[PathBuf], progress: &(dyn Fn() + Sync)) -> Result<SourceDb, InputError> {
+    read_files_as(files, Reading::Copy, progress)
+}
+
+/// [`read_files`], mapping large regular files when `reading` says so.
+pub fn read_files_as(
+    files: &[PathBuf],
+    reading: Reading,
+    progress: &(dyn Fn() + Sync),
+) -> Result<SourceDb, InputError> {
     use rayon::prelude::*;
     let read: Vec<Result<Source, InputError>> = files
         .par_iter()
         .map(|file| {
-            let source = read_source(file);
+            let source = read_source_as(file, reading);
             progress();
             source
         })

@@ -792,7 +792,8 @@ fn inputs_past_the_size_limit_are_refused_before_reading() {
     // A stream has no length: reading stops at the limit (a small one here).
     let zero = Path::new("/dev/zero");
     if zero.exists() {
-        let e = foon::workspace::read_source_limited(zero, 1 << 20).unwrap_err();
+        let e = foon::workspace::read_source_limited(zero, 1 << 20, foon::workspace::Reading::Copy)
+            .unwrap_err();
         assert!(e.to_string().contains("larger than 1048576 bytes"), "{e}");
     }
 }

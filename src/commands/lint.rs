@@ -185,16 +185,23 @@ pub fn check(args: &LintArgs) -> Result<LintRun, Error> {
     };
     let linted = all.len();
     all.extend(vocabulary);
+    let reading = if args.fix {
+        workspace::Reading::Copy
+    } else {
+        workspace::Reading::Map
+    };
     let mut db = match stdin {
         Some(source) => {
             let mut db = SourceDb::new();
             db.add(source);
             for path in &all[1..] {
-                db.add(workspace::read_source(path)?);
+                db.add(workspace::read_source_as(path, reading)?);
             }
             db
         }
-        None => workspace::read_files(&all, &|| {})?,
+        // `--fix` may write a file in place (`--force` on a hard-linked one): only then is
+        // every file copied, not mapped.
+        None => workspace::read_files_as(&all, reading, &|| {})?,
     };
     let mut options = LintOptions::default();
     // Motion typos (F962) are judged against the vocabulary networks' motions when there are
@@ -342,13 +349,11 @@ pub fn print(run: &LintRun, args: &LintArgs, console: &mut Console) -> CommandRe
             &summary,
         ))?;
     } else if let Some(format) = machine {
-        console.out(&report::render(
-            format,
-            db,
-            &report.diagnostics,
-            &summary,
-            options,
-        ))?;
+        console.out_with(|out| {
+            let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
+            report::write(&mut out, format, db, &report.diagnostics, &summary, options)?;
+            std::io::Write::flush(&mut out)
+        })?;
     } else {
         console.out_colored(|out| {
             let marked = |d: &Diagnostic| fix::applicable(db, d, mode).is_some();

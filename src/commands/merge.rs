@@ -100,7 +100,7 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
         .map(|m| m.len())
         .sum();
     let bar = progress_bar(files.len() as u64, bytes, "reading");
-    let mut db = workspace::read_files(&files, &|| bar.inc(1))?;
+    let mut db = workspace::read_files_as(&files, workspace::Reading::Map, &|| bar.inc(1))?;
     let mut options = MergeOptions {
         level: Level::from_number(args.level)
             .ok_or_else(|| format!("--level {} is not 1, 2 or 3", args.level))?,

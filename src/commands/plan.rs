@@ -273,7 +273,7 @@ pub fn plan_each(
         }
         let (files, motions) = super::configured_inputs(&args.network)?;
         configured_motions = motions;
-        network_db = workspace::read_files(&files, &|| {})?;
+        network_db = workspace::read_files_as(&files, workspace::Reading::Map, &|| {})?;
         if network_db.is_empty() {
             return Err(super::no_inputs(&args.network));
         }

@@ -723,6 +723,9 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
             crate::FileKind::Rates => work.push(Work::Rates(file)),
             crate::FileKind::Text => {
                 let parts = options.parts(source);
+                // Read whole to cut it: its pages come back part by part
+                // ([`crate::source::SourceText::release`]).
+                source.text.release(0..source.text.len());
                 let count = parts.len();
                 work.extend(parts.into_iter().enumerate().map(|(i, part)| Work::Text {
                     file,
@@ -759,10 +762,11 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
             // A network of the part's own: nothing of it outlives the part.
             let mut network = Network::new();
             let mut words = vocabulary::Vocabulary::default();
-            let part = check_part(source, *file, part, &mut network, options, Some(&mut words));
+            let checked = check_part(source, *file, part, &mut network, options, Some(&mut words));
+            source.text.release(part.bytes.clone());
             Done::Text {
                 file: *file,
-                part,
+                part: checked,
                 words,
                 last: *last,
             }

@@ -211,7 +211,10 @@ pub fn merge_while<R>(
     let mut pieces = Vec::with_capacity(db.len());
     for (file, source) in db.iter() {
         let parts = if crate::FileKind::of(source) == crate::FileKind::Text {
-            lint_options.parts(source)
+            let parts = lint_options.parts(source);
+            // Read whole to cut it: its pages come back part by part ([`crate::source::SourceText::release`]).
+            source.text.release(0..source.text.len());
+            parts
         } else {
             vec![crate::syntax::Part::whole(source)]
         };
@@ -232,12 +235,10 @@ pub fn merge_while<R>(
     crate::pipeline::map_in_order(
         &pieces,
         |piece| {
-            read_piece(
-                piece,
-                db.get(piece.file),
-                &lint_options,
-                options.skip_vocabulary,
-            )
+            let source = db.get(piece.file);
+            let read = read_piece(piece, source, &lint_options, options.skip_vocabulary);
+            source.text.release(piece.part.bytes.clone());
+            read
         },
         |(file, last, file_read)| {
             state.absorb(file, file_read, options.skip_invalid);

@@ -173,3 +173,15 @@ pub fn to_string_with(
     serde_json::to_string_pretty(&report(db, diagnostics, summary, docs_url))
         .expect("plain data serializes")
 }
+
+/// [`to_string_with`] written to `out` as it is made, for a report too large to hold twice.
+pub fn write_with(
+    out: &mut dyn std::io::Write,
+    db: &SourceDb,
+    diagnostics: &[Diagnostic],
+    summary: Summary,
+    docs_url: Option<&str>,
+) -> std::io::Result<()> {
+    serde_json::to_writer_pretty(out, &report(db, diagnostics, summary, docs_url))
+        .map_err(std::io::Error::from)
+}

@@ -69,23 +69,48 @@ impl<'a> Cursor<'a> {
 pub struct Positions<'a> {
     db: &'a SourceDb,
     primary: Option<(FileId, Cursor<'a>)>,
+    /// Up to where the primary file's text was last released.
+    released: usize,
 }
+
+/// How far the primary spans move on before the text behind them is released, and how much
+/// before the last one is kept (the next findings' secondary spans are mostly near).
+const RELEASE_EVERY: usize = 4 << 20;
+const RELEASE_KEEP: usize = 1 << 20;
 
 impl<'a> Positions<'a> {
     pub fn new(db: &'a SourceDb) -> Positions<'a> {
-        Positions { db, primary: None }
+        Positions {
+            db,
+            primary: None,
+            released: 0,
+        }
     }
 
     fn cursor(&mut self, file: FileId) -> &mut Cursor<'a> {
         if self.primary.as_ref().is_none_or(|(f, _)| *f != file) {
+            if let Some((done, _)) = self.primary {
+                let text = &self.db.get(done).text;
+                text.release(0..text.len());
+            }
             self.primary = Some((file, Cursor::at_start(self.db.get(file))));
+            self.released = 0;
         }
         &mut self.primary.as_mut().expect("set above").1
     }
 
-    /// The region of the diagnostic's primary span.
+    /// The region of the diagnostic's primary span. The text well behind it is released
+    /// ([`crate::source::SourceText::release`]): a report of findings all through a large mapped
+    /// file then holds a few of its pages at a time, not all of them again.
     pub fn primary(&mut self, d: &Diagnostic) -> Region {
-        self.cursor(d.file).region(d.span)
+        let region = self.cursor(d.file).region(d.span);
+        let start = d.span.start as usize;
+        if start >= self.released + RELEASE_EVERY + RELEASE_KEEP {
+            self.released = start - RELEASE_KEEP;
+            // From the start: pages faulted in again by a span far behind go too.
+            self.db.get(d.file).text.release(0..self.released);
+        }
+        region
     }
 
     /// The region of another span (a secondary label, a fix edit), counted from the last

@@ -33,13 +33,35 @@ pub fn render(
     summary: &Summary,
     options: ReportOptions,
 ) -> String {
+    let mut out = Vec::new();
+    write(&mut out, format, db, diagnostics, summary, options).expect("a Vec takes every write");
+    String::from_utf8(out).expect("reports are UTF-8")
+}
+
+/// [`render`] written to `out`: the JSON formats as they are made (the JSON report of a large
+/// network's findings is a few hundred MB, not worth holding as one string before it is
+/// printed). `out` should be buffered.
+pub fn write(
+    out: &mut dyn std::io::Write,
+    format: MachineFormat,
+    db: &SourceDb,
+    diagnostics: &[Diagnostic],
+    summary: &Summary,
+    options: ReportOptions,
+) -> std::io::Result<()> {
     match format {
         MachineFormat::Json => {
-            json_report::to_string_with(db, diagnostics, *summary, options.docs_url) + "\n"
+            json_report::write_with(out, db, diagnostics, *summary, options.docs_url)?;
+            out.write_all(b"\n")
         }
-        MachineFormat::Concise => concise::to_string(db, diagnostics, summary),
-        MachineFormat::Github => github::to_string(db, diagnostics),
-        MachineFormat::Sarif => sarif::to_string(db, diagnostics, options.docs_url) + "\n",
+        MachineFormat::Concise => {
+            out.write_all(concise::to_string(db, diagnostics, summary).as_bytes())
+        }
+        MachineFormat::Github => out.write_all(github::to_string(db, diagnostics).as_bytes()),
+        MachineFormat::Sarif => {
+            sarif::write(out, db, diagnostics, options.docs_url)?;
+            out.write_all(b"\n")
+        }
     }
 }
 

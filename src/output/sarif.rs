@@ -318,6 +318,16 @@ pub fn to_string(db: &SourceDb, diagnostics: &[Diagnostic], docs_url: Option<&st
     serde_json::to_string_pretty(&log(db, diagnostics, docs_url)).expect("plain data serializes")
 }
 
+/// [`to_string`] written to `out` as it is made.
+pub fn write(
+    out: &mut dyn std::io::Write,
+    db: &SourceDb,
+    diagnostics: &[Diagnostic],
+    docs_url: Option<&str>,
+) -> std::io::Result<()> {
+    serde_json::to_writer_pretty(out, &log(db, diagnostics, docs_url)).map_err(std::io::Error::from)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,289 @@
+//! The text of a [`super::Source`]: a string, or for a large file its pages mapped from the
+//! page cache. A mapped text is never copied into the heap, and the pages of a part already
+//! read can be handed back ([`SourceText::release`]): a 289 MB network then costs the process
+//! the parts in flight, not 289 MB more for the whole of it. What is released is read again
+//! from the page cache if it is needed later (a report's lines), so releasing changes no result.
+//!
+//! A mapping shows the file as it is: a file changed while foon reads it reads as what it
+//! became, and one truncated under it ends the process with SIGBUS, as with any tool that maps
+//! its input (ripgrep maps large files too). Only regular files are mapped, and only large ones
+//! ([`super::super::workspace`] decides); every output foon replaces is a new file renamed over
+//! the old, so foon's own writes never change a mapped file.
+
+use std::ops::{Deref, Range};
+use std::sync::Arc;
+
+/// A source's text: a `str` wherever it is read.
+#[derive(Clone)]
+pub struct SourceText(Repr);
+
+#[derive(Clone)]
+enum Repr {
+    Owned(String),
+    Mapped(Arc<Mapped>),
+}
+
+/// A read-only mapping of a whole file whose bytes were checked to be UTF-8.
+struct Mapped {
+    map: memmap2::Mmap,
+}
+
+impl SourceText {
+    /// The mapped file as text; `Err` gives the mapping back when it is not UTF-8 (the caller
+    /// then makes an owned, lossily converted text and remembers where).
+    pub fn mapped(map: memmap2::Mmap) -> Result<SourceText, memmap2::Mmap> {
+        if !is_utf8(&map) {
+            return Err(map);
+        }
+        Ok(SourceText(Repr::Mapped(Arc::new(Mapped { map }))))
+    }
+
+    pub fn as_str(&self) -> &str {
+        self
+    }
+
+    /// Whether the text is a mapping of its file (not a string of its own).
+    pub fn is_mapped(&self) -> bool {
+        matches!(self.0, Repr::Mapped(_))
+    }
+
+    /// Hands back to the system the whole pages of `range` of a mapped text (none of a string):
+    /// a hint, for text that is not needed for a while. Reading them later reads them again
+    /// from the page cache.
+    pub fn release(&self, range: Range<usize>) {
+        let Repr::Mapped(mapped) = &self.0 else {
+            return;
+        };
+        let len = mapped.map.len();
+        let page = page_size();
+        let start = range.start.min(len).next_multiple_of(page);
+        // The last page is whole to the mapping when the range reaches the end of the text.
+        let end = if range.end >= len {
+            len
+        } else {
+            range.end - range.end % page
+        };
+        if start >= end {
+            return;
+        }
+        // SAFETY: the mapping is a read-only shared mapping of a file: dropping its pages only
+        // makes the next read fault them in again from the file, and no reference into them
+        // is invalidated (the bytes read back are the file's, as the mapping always shows).
+        let _ = unsafe {
+            mapped.map.unchecked_advise_range(
+                memmap2::UncheckedAdvice::DontNeed,
+                start,
+                end - start,
+            )
+        };
+    }
+
+    /// The text as a string of its own (a copy when mapped).
+    pub fn into_string(self) -> String {
+        match self.0 {
+            Repr::Owned(text) => text,
+            Repr::Mapped(mapped) => mapped_str(&mapped).to_owned(),
+        }
+    }
+}
+
+fn mapped_str(mapped: &Mapped) -> &str {
+    // SAFETY: `SourceText::mapped` checked that the bytes are UTF-8.
+    unsafe { std::str::from_utf8_unchecked(&mapped.map) }
+}
+
+/// The system's page size (what `madvise` counts in).
+fn page_size() -> usize {
+    // SAFETY: sysconf has no preconditions.
+    let size = unsafe { libc::sysconf(libc::_SC_PAGESIZE) };
+    usize::try_from(size).unwrap_or(4096).max(1)
+}
+
+/// Whether `bytes` are UTF-8, checked on all cores in pieces cut before a byte that starts a
+/// character (a piece then is UTF-8 exactly when its part of the whole is).
+fn is_utf8(bytes: &[u8]) -> bool {
+    use rayon::prelude::*;
+    const PIECE: usize = 4 << 20;
+    let mut cuts = vec![0];
+    let mut at = PIECE;
+    while at < bytes.len() {
+        // At most three continuation bytes follow a character's first byte.
+        let start = (at..bytes.len().min(at + 4))
+            .find(|&i| bytes[i] & 0xC0 != 0x80)
+            .unwrap_or(at);
+        cuts.push(start);
+        at = start + PIECE;
+    }
+    cuts.push(bytes.len());
+    cuts.par_windows(2)
+        .all(|w| std::str::from_utf8(&bytes[w[0]..w[1]]).is_ok())
+}
+
+impl Deref for SourceText {
+    type Target = str;
+
+    fn deref(&self) -> &str {
+        match &self.0 {
+            Repr::Owned(text) => text,
+            Repr::Mapped(mapped) => mapped_str(mapped),
+        }
+    }
+}
+
+impl AsRef<str> for SourceText {
+    fn as_ref(&self) -> &str {
+        self
+    }
+}
+
+impl From<String> for SourceText {
+    fn from(text: String) -> SourceText {
+        SourceText(Repr::Owned(text))
+    }
+}
+
+impl Default for SourceText {
+    fn default() -> SourceText {
+        SourceText::from(String::new())
+    }
+}
+
+impl std::fmt::Debug for SourceText {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.0 {
+            Repr::Owned(text) => text.fmt(f),
+            Repr::Mapped(mapped) => write!(f, "<{} mapped bytes>", mapped.map.len()),
+        }
+    }
+}
+
+impl std::fmt::Display for SourceText {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self)
+    }
+}
+
+impl PartialEq for SourceText {
+    fn eq(&self, other: &SourceText) -> bool {
+        **self == **other
+    }
+}
+
+impl Eq for SourceText {}
+
+impl PartialEq<str> for SourceText {
+    fn eq(&self, other: &str) -> bool {
+        &**self == other
+    }
+}
+
+impl PartialEq<&str> for SourceText {
+    fn eq(&self, other: &&str) -> bool {
+        &**self == *other
+    }
+}
+
+impl PartialEq<String> for SourceText {
+    fn eq(&self, other: &String) -> bool {
+        **self == **other
+    }
+}
+
+impl PartialEq<SourceText> for String {
+    fn eq(&self, other: &SourceText) -> bool {
+        **self == **other
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    fn map(bytes: &[u8]) -> memmap2::Mmap {
+        let mut file = tempfile::tempfile().expect("temporary file");
+        file.write_all(bytes).expect("written");
+        // SAFETY: a temporary file no one else has.
+        unsafe { memmap2::Mmap::map(&file) }.expect("mapped")
+    }
+
+    /// Pieces are cut before a character's first byte, so a character across a cut is not
+    /// taken for invalid, and an invalid byte anywhere is found.
+    #[test]
+    fn utf8_is_checked_across_pieces() {
+        let mut text = "é".repeat(5 << 20).into_bytes();
+        assert!(is_utf8(&text));
+        for at in [0, (4 << 20) - 1, 4 << 20, (4 << 20) + 1, text.len() - 1] {
+            let keep = text[at];
+            text[at] = 0xFF;
+            assert!(!is_utf8(&text), "invalid byte at {at}");
+            text[at] = keep;
+        }
+        // A first byte without its continuation at a piece's end.
+        let mut cut = "a".repeat((4 << 20) - 1).into_bytes();
+        cut.push(0xC3);
+        cut.extend(b"bcd");
+        assert!(!is_utf8(&cut));
+    }
+
+    /// A released mapped text reads the same afterwards, in whole and in part.
+    #[test]
+    fn released_text_reads_back_the_same() {
+        let content: String = (0..200_000).map(|i| format!("O\tlabel {i}\t1\n")).collect();
+        let text = SourceText::mapped(map(content.as_bytes())).expect("UTF-8");
+        assert!(text.is_mapped());
+        assert_eq!(text, content);
+        text.release(0..text.len());
+        assert_eq!(text, content);
+        text.release(5000..123_457);
+        text.release(123_457..text.len());
+        text.release(text.len()..text.len() + 10);
+        assert_eq!(text[100_000..100_100], content[100_000..100_100]);
+        assert_eq!(text.clone().into_string(), content);
+    }
+
+    /// The process's resident pages of mapped files, in KiB (Linux's `RssFile`).
+    fn resident_file_kib() -> Option<u64> {
+        let status = std::fs::read_to_string("/proc/self/status").ok()?;
+        let line = status.lines().find(|l| l.starts_with("RssFile:"))?;
+        line.split_whitespace().nth(1)?.parse().ok()
+    }
+
+    /// Releasing is what makes mapping worth it: the pages read leave the process.
+    #[test]
+    fn released_pages_leave_the_process() {
+        let content = "O\tegg\t1\n".repeat(5 << 20);
+        let text = SourceText::mapped(map(content.as_bytes())).expect("UTF-8");
+        // Checking the bytes read them all: give them back first.
+        text.release(0..text.len());
+        let Some(before) = resident_file_kib() else {
+            eprintln!("no /proc/self/status here; skipping");
+            return;
+        };
+        let touched: usize = text
+            .as_bytes()
+            .iter()
+            .step_by(4096)
+            .map(|&b| b as usize)
+            .sum();
+        assert!(touched > 0);
+        let read = resident_file_kib().expect("read before");
+        text.release(0..text.len());
+        let released = resident_file_kib().expect("read before");
+        let mib = (content.len() >> 20) as u64;
+        assert!(
+            read >= before + mib * 1024 * 9 / 10,
+            "reading the {mib} MiB made them resident: {before} -> {read} KiB"
+        );
+        assert!(
+            released + mib * 1024 * 9 / 10 <= read,
+            "releasing them gave them back: {read} -> {released} KiB"
+        );
+    }
+
+    #[test]
+    fn a_mapping_that_is_not_utf8_is_given_back() {
+        let back = SourceText::mapped(map(b"O\tbad \xFF\t1\n")).expect_err("not UTF-8");
+        assert_eq!(&back[..], b"O\tbad \xFF\t1\n");
+    }
+}
