@@ -323,7 +323,8 @@ fn signals_during_a_write_leave_the_old_output_and_no_temporary() {
     let out_dir = dir.path().join("out");
     fs::create_dir(&out_dir).unwrap();
     let out = out_dir.join("net.txt");
-    for name in ["TERM", "INT", "HUP"] {
+    // BUS: what a mapped input truncated under the run raises (a test of its own below).
+    for name in ["TERM", "INT", "HUP", "BUS"] {
         fs::write(&out, "old\n").unwrap();
         let mut child = foon()
             .arg("merge")
@@ -380,7 +381,66 @@ fn signals_during_a_write_leave_the_old_output_and_no_temporary() {
             now.len()
         );
         assert!(others().is_empty(), "SIG{name} left {:?}", others());
+        if name == "BUS" {
+            assert_eq!(
+                status.code(),
+                Some(2),
+                "SIGBUS ends the run as a read error"
+            );
+        }
     }
+}
+
+/// A large input is mapped; truncating it while it is read is a read error (exit 2 and a
+/// message, the old output kept, no temporary file), not a bare "Bus error".
+#[test]
+fn a_mapped_input_truncated_while_read_is_a_read_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("big.txt");
+    let unit = "O\tpiece\t1\nS\twhole\nM\tcut\nO\tpiece\t1\nS\tchopped\n//\n";
+    let mut text = String::from("//\n");
+    let mut i = 0;
+    while text.len() < 96 << 20 {
+        text += &unit.replace("piece", &format!("piece {i}"));
+        i += 1;
+    }
+    let out = dir.path().join("net.txt");
+    for delay_ms in [150, 400, 1000] {
+        fs::write(&input, &text).unwrap();
+        fs::write(&out, "old\n").unwrap();
+        let child = foon()
+            .arg("merge")
+            .arg(&input)
+            .arg("-o")
+            .arg(&out)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(delay_ms));
+        fs::OpenOptions::new()
+            .write(true)
+            .open(&input)
+            .unwrap()
+            .set_len(1000)
+            .unwrap();
+        let result = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        if result.status.success() {
+            eprintln!("after {delay_ms} ms: the merge had read its input; not checked");
+            continue;
+        }
+        assert_eq!(
+            result.status.code(),
+            Some(2),
+            "after {delay_ms} ms: {stderr}"
+        );
+        assert!(stderr.contains("truncated while foon read it"), "{stderr}");
+        assert_eq!(fs::read_to_string(&out).unwrap(), "old\n");
+        assert!(temporaries_in(dir.path()).is_empty());
+        return;
+    }
+    eprintln!("every merge read its input before it was truncated; not checked");
 }
 
 #[test]

@@ -9,9 +9,10 @@
 //! - A read-only file, or one with other hard links (replacing it would split them), is refused
 //!   unless [`WriteOptions::force`] is set; then a read-only file is replaced and keeps its
 //!   mode, and a hard-linked file is written in place so every link sees the new text.
-//! - Temporary files still being written are removed on SIGINT, SIGTERM and SIGHUP when the
-//!   process called [`remove_temporaries_on_signals`]; a leftover from SIGKILL is recognisable
-//!   by its `.foon-tmp-` name.
+//! - Temporary files still being written are removed on SIGINT, SIGTERM and SIGHUP (and on the
+//!   SIGBUS of a mapped input truncated under it) when the process called
+//!   [`remove_temporaries_on_signals`]; a leftover from SIGKILL is recognisable by its
+//!   `.foon-tmp-` name.
 
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
@@ -183,6 +184,10 @@ fn unregister(path: &Path) {
 
 /// Starts a thread that, on SIGINT, SIGTERM or SIGHUP, removes the temporary files being
 /// written and then ends the process as the signal would have. For binaries; call once.
+///
+/// A SIGBUS too: it means a mapped input ([`crate::source::SourceText`]) was truncated while
+/// it was read. The thread that read it waits in [`on_bus_error`] while this one removes the
+/// temporary files and ends the run with a message and exit code 2, not a bare "Bus error".
 pub fn remove_temporaries_on_signals() -> io::Result<()> {
     use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
     let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP])?;
@@ -195,9 +200,44 @@ pub fn remove_temporaries_on_signals() -> io::Result<()> {
                 for path in list.iter() {
                     let _ = fs::remove_file(path);
                 }
+                if BUS_ERROR.load(std::sync::atomic::Ordering::SeqCst) {
+                    let _ = writeln!(
+                        io::stderr(),
+                        "error: an input file was truncated while foon read it; the run stopped, and no file it writes was replaced"
+                    );
+                    std::process::exit(2);
+                }
                 let _ = signal_hook::low_level::emulate_default_handler(signal);
                 std::process::exit(128 + signal);
             }
         })?;
+    // Our own handler, not one registered through signal-hook: that one would also call the
+    // handler Rust installs for stack overflows, which resets SIGBUS to its default (death).
+    // SAFETY: `on_bus_error` only stores an atomic and calls async-signal-safe functions.
+    unsafe {
+        let mut action: libc::sigaction = std::mem::zeroed();
+        action.sa_sigaction = on_bus_error as *const () as usize;
+        libc::sigemptyset(&mut action.sa_mask);
+        if libc::sigaction(libc::SIGBUS, &action, std::ptr::null_mut()) != 0 {
+            return Err(io::Error::last_os_error());
+        }
+    }
     Ok(())
+}
+
+/// Set by [`on_bus_error`]: the SIGTERM it raises is the signal thread's cue to end the run as
+/// a read error.
+static BUS_ERROR: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The SIGBUS handler: hands the end of the run to the signal thread and never returns (the
+/// read that faulted would only fault again).
+extern "C" fn on_bus_error(_: libc::c_int) {
+    BUS_ERROR.store(true, std::sync::atomic::Ordering::SeqCst);
+    // SAFETY: raise and pause are async-signal-safe.
+    unsafe {
+        libc::raise(libc::SIGTERM);
+        loop {
+            libc::pause();
+        }
+    }
 }
