@@ -4,7 +4,7 @@
 mod text;
 
 use std::ops::Range;
-pub use text::SourceText;
+pub use text::{MapSlot, SourceText};
 
 /// A byte range in one source text. Half-open, like `Range<usize>`, but `Copy` and small.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, PartialOrd, Ord)]
@@ -82,8 +82,8 @@ impl Source {
 
     /// A source of a mapped file ([`SourceText::mapped`]); one that is not UTF-8 is copied,
     /// lossily converted, as [`Source::from_bytes`] does.
-    pub fn from_map(name: impl Into<String>, map: memmap2::Mmap) -> Source {
-        match SourceText::mapped(map) {
+    pub fn from_map(name: impl Into<String>, map: memmap2::Mmap, slot: MapSlot) -> Source {
+        match SourceText::mapped(map, slot) {
             Ok(text) => Source::of_text(name.into(), text),
             Err(map) => Source::from_invalid(name.into(), &map),
         }

@@ -156,9 +156,11 @@ pub enum Reading {
     Map,
 }
 
-/// A regular file at least this large is mapped by [`Reading::Map`]: below it the copy is
-/// cheap, and a part-sized file has no pages to give back early.
-pub const MAP_BYTES: u64 = 32 << 20;
+/// A regular file at least this large is mapped by [`Reading::Map`] (the system maps 64 KiB
+/// of a file at a fault): a folder of a thousand 300 KB files then costs its parts in flight
+/// too, not its whole text. Smaller files are copied: typical annotation files, for which a
+/// mapping would cost more than the copy.
+pub const MAP_BYTES: u64 = 64 << 10;
 
 /// Reads one file as a source named by its path.
 pub fn read_source(path: &Path) -> Result<Source, InputError> {
@@ -220,11 +222,12 @@ pub fn read_source_limited(
 fn map_source(path: &Path, file: &std::fs::File, len: u64) -> Option<Source> {
     // SAFETY: the mapping is read-only; what a change of the file while it is mapped does is
     // what `SourceText` documents, and `Reading::Map` is only for runs that never change it.
+    let slot = crate::source::MapSlot::take()?;
     let map = unsafe { memmap2::Mmap::map(file) }.ok()?;
     if map.len() as u64 != len {
         return None;
     }
-    let source = Source::from_map(path.display().to_string(), map);
+    let source = Source::from_map(path.display().to_string(), map, slot);
     (source.text.len() as u64 <= MAX_INPUT).then_some(source)
 }
 

@@ -1,5 +1,5 @@
 //! A file of at least `workspace::MAP_BYTES` is mapped, not copied, by `lint`, `merge` and
-//! `plan`, and its pages are handed back part by part (`foon::source::SourceText`). What they
+//! `plan`, and a large one's pages are handed back part by part (`foon::source::SourceText`). What they
 //! print must be what the copied text gives: checked against the same bytes read from stdin
 //! (never mapped) and against the library on a copied source.
 
@@ -7,12 +7,12 @@ use assert_cmd::Command;
 use foon::workspace::{MAP_BYTES, Reading};
 use std::path::Path;
 
-/// A network a little over the mapping threshold, with findings all through it (so the
+/// A network of 34 parts, with findings all through it (so the
 /// reports read back released pages) and an error near the end (so merge refuses it).
 fn large_network() -> String {
     let mut text = String::new();
     let mut seed = 0;
-    while (text.len() as u64) < MAP_BYTES + (1 << 20) {
+    while text.len() < 34 << 20 {
         text += &foon::synthetic::generate(20_000, seed);
         // A unit without outputs (F205), and an object inside itself (F411), per piece.
         text += "O\tbowl\t0\nS\tcontains\t{bowl,egg}\nM\tmix\t<0:01,0:02>\n//\n";
@@ -51,6 +51,7 @@ fn a_mapped_file_reads_and_reports_as_its_copy() {
     std::fs::write(&path, &text).expect("written");
 
     let mapped = foon::workspace::read_source_as(&path, Reading::Map).expect("read");
+    assert!(text.len() as u64 >= MAP_BYTES);
     assert!(mapped.text.is_mapped(), "a file this large is mapped");
     assert_eq!(mapped.text, text);
     let copied = foon::workspace::read_source(&path).expect("read");

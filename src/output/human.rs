@@ -361,11 +361,20 @@ pub fn write_marked_diagnostics(
     let config = Config::default();
     let mut seen: FxHashMap<(FileId, &str), usize> = FxHashMap::default();
     let mut hidden: Vec<((FileId, &str), usize)> = Vec::new();
+    let mut last_file = None;
     for d in diagnostics {
         let count = seen.entry((d.file, d.code())).or_insert(0);
         *count += 1;
         if *count > SHOWN_PER_RULE {
             continue;
+        }
+        // The excerpts of a file done with are handed back: a report over a thousand mapped
+        // files holds one file's lines at a time ([`crate::source::SourceText::release`]).
+        if let Some(done) = last_file.replace(d.file)
+            && done != d.file
+        {
+            let text = &db.get(done).text;
+            text.release(0..text.len());
         }
         let (files, diagnostic) = to_codespan(db, d, fixable(d));
         term::emit_to_write_style(out, &config, &files, &diagnostic).map_err(|e| match e {

@@ -26,16 +26,48 @@ enum Repr {
 /// A read-only mapping of a whole file whose bytes were checked to be UTF-8.
 struct Mapped {
     map: memmap2::Mmap,
+    _slot: MapSlot,
+}
+
+/// The most files mapped at once. A process has a limited number of mappings (65,530 by
+/// default on Linux) and the allocator needs some: a folder of more files copies the rest.
+const MAX_MAPPED: usize = 8192;
+
+static MAPPED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// One of the [`MAX_MAPPED`] mappings, given back when dropped.
+pub struct MapSlot(());
+
+impl MapSlot {
+    /// A slot, or `None` when [`MAX_MAPPED`] files are mapped.
+    pub fn take() -> Option<MapSlot> {
+        use std::sync::atomic::Ordering;
+        MAPPED
+            .fetch_update(Ordering::AcqRel, Ordering::Acquire, |n| {
+                (n < MAX_MAPPED).then_some(n + 1)
+            })
+            .ok()
+            .map(|_| MapSlot(()))
+    }
+}
+
+impl Drop for MapSlot {
+    fn drop(&mut self) {
+        MAPPED.fetch_sub(1, std::sync::atomic::Ordering::AcqRel);
+    }
 }
 
 impl SourceText {
     /// The mapped file as text; `Err` gives the mapping back when it is not UTF-8 (the caller
     /// then makes an owned, lossily converted text and remembers where).
-    pub fn mapped(map: memmap2::Mmap) -> Result<SourceText, memmap2::Mmap> {
+    pub fn mapped(map: memmap2::Mmap, slot: MapSlot) -> Result<SourceText, memmap2::Mmap> {
         if !is_utf8(&map) {
             return Err(map);
         }
-        Ok(SourceText(Repr::Mapped(Arc::new(Mapped { map }))))
+        Ok(SourceText(Repr::Mapped(Arc::new(Mapped {
+            map,
+            _slot: slot,
+        }))))
     }
 
     pub fn as_str(&self) -> &str {
@@ -230,7 +262,8 @@ mod tests {
     #[test]
     fn released_text_reads_back_the_same() {
         let content: String = (0..200_000).map(|i| format!("O\tlabel {i}\t1\n")).collect();
-        let text = SourceText::mapped(map(content.as_bytes())).expect("UTF-8");
+        let text = SourceText::mapped(map(content.as_bytes()), MapSlot::take().expect("a slot"))
+            .expect("UTF-8");
         assert!(text.is_mapped());
         assert_eq!(text, content);
         text.release(0..text.len());
@@ -249,11 +282,24 @@ mod tests {
         line.split_whitespace().nth(1)?.parse().ok()
     }
 
+    #[test]
+    fn mappings_are_counted() {
+        // Other tests of this process may hold a slot or two meanwhile.
+        let slots: Vec<MapSlot> = std::iter::from_fn(MapSlot::take)
+            .take(MAX_MAPPED + 1)
+            .collect();
+        assert!(slots.len() <= MAX_MAPPED, "never more than the limit");
+        assert!(slots.len() + 8 >= MAX_MAPPED, "{} slots", slots.len());
+        drop(slots);
+        assert!(MapSlot::take().is_some(), "dropped slots are given back");
+    }
+
     /// Releasing is what makes mapping worth it: the pages read leave the process.
     #[test]
     fn released_pages_leave_the_process() {
         let content = "O\tegg\t1\n".repeat(5 << 20);
-        let text = SourceText::mapped(map(content.as_bytes())).expect("UTF-8");
+        let text = SourceText::mapped(map(content.as_bytes()), MapSlot::take().expect("a slot"))
+            .expect("UTF-8");
         // Checking the bytes read them all: give them back first.
         text.release(0..text.len());
         let Some(before) = resident_file_kib() else {
@@ -283,7 +329,8 @@ mod tests {
 
     #[test]
     fn a_mapping_that_is_not_utf8_is_given_back() {
-        let back = SourceText::mapped(map(b"O\tbad \xFF\t1\n")).expect_err("not UTF-8");
+        let back = SourceText::mapped(map(b"O\tbad \xFF\t1\n"), MapSlot::take().expect("a slot"))
+            .expect_err("not UTF-8");
         assert_eq!(&back[..], b"O\tbad \xFF\t1\n");
     }
 }
