@@ -111,3 +111,35 @@ fn a_mapped_file_merges_as_its_copy() {
     assert!(String::from_utf8_lossy(&refused.stderr).contains("F205"));
     assert!(!dir.path().join("refused.txt").exists());
 }
+
+/// `merge A -o A --force` on a hard-linked A writes it in place: A must not be mapped then, or
+/// the report's excerpts of A, printed after the write, would read the new, shorter text (or
+/// past its end). Many copies of one unit merge into one, and the dropped unit is at the end.
+#[test]
+fn an_input_written_in_place_is_copied() {
+    let dir = tempfile::tempdir().expect("temporary folder");
+    let path = dir.path().join("network.txt");
+    let mut text =
+        "O\tegg\t1\nS\twhole\nM\tcrack\t<0:01,0:02>\nO\tegg\t1\nS\tcracked\n//\n".repeat(4000);
+    text += "O\tpan\t0\nM\theat\t<0:03,0:04>\n//\n";
+    assert!(text.len() as u64 >= MAP_BYTES);
+    std::fs::write(&path, &text).expect("written");
+    std::fs::hard_link(&path, dir.path().join("link.txt")).expect("linked");
+    let run = foon()
+        .args(["merge", "--skip-invalid", "--force", "-o"])
+        .arg(&path)
+        .arg(&path)
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("24002 │ M   heat"),
+        "the excerpt of the dropped unit: {stderr}"
+    );
+    let merged = std::fs::read_to_string(dir.path().join("link.txt")).expect("read");
+    assert!(
+        merged.len() < 200,
+        "written in place, through the link: {merged:?}"
+    );
+}

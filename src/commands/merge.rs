@@ -69,6 +69,9 @@ fn is_merges_own(d: &Diagnostic) -> bool {
 pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
     let paths = &args.paths;
     let (mut files, configured_motions) = super::configured_inputs(paths)?;
+    // Inputs are mapped, not copied, unless the output replaces one: written in place (a
+    // hard-linked file with --force), it would change under the report's excerpts.
+    let mut reading = workspace::Reading::Map;
     if let Some(output) = &args.output {
         match workspace::find_output(paths, &files, output) {
             workspace::OutputAmongInputs::No => {}
@@ -79,7 +82,7 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
                 )
                 .into());
             }
-            workspace::OutputAmongInputs::Named => {}
+            workspace::OutputAmongInputs::Named => reading = workspace::Reading::Copy,
             workspace::OutputAmongInputs::Walked(i) => {
                 errln!(
                     console,
@@ -100,7 +103,7 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
         .map(|m| m.len())
         .sum();
     let bar = progress_bar(files.len() as u64, bytes, "reading");
-    let mut db = workspace::read_files_as(&files, workspace::Reading::Map, &|| bar.inc(1))?;
+    let mut db = workspace::read_files_as(&files, reading, &|| bar.inc(1))?;
     let mut options = MergeOptions {
         level: Level::from_number(args.level)
             .ok_or_else(|| format!("--level {} is not 1, 2 or 3", args.level))?,

@@ -273,7 +273,15 @@ pub fn plan_each(
         }
         let (files, motions) = super::configured_inputs(&args.network)?;
         configured_motions = motions;
-        network_db = workspace::read_files_as(&files, workspace::Reading::Map, &|| {})?;
+        // Mapped, unless the output is one of them (written in place with --force, it would
+        // change under the report's excerpts).
+        let reading = match &args.output {
+            Some(out) if files.iter().any(|f| workspace::same_file(f, out)) => {
+                workspace::Reading::Copy
+            }
+            _ => workspace::Reading::Map,
+        };
+        network_db = workspace::read_files_as(&files, reading, &|| {})?;
         if network_db.is_empty() {
             return Err(super::no_inputs(&args.network));
         }

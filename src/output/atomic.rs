@@ -203,7 +203,7 @@ pub fn remove_temporaries_on_signals() -> io::Result<()> {
                 if BUS_ERROR.load(std::sync::atomic::Ordering::SeqCst) {
                     let _ = writeln!(
                         io::stderr(),
-                        "error: an input file was truncated while foon read it; the run stopped, and no file it writes was replaced"
+                        "error: an input file was truncated while foon read it; the run stopped, and an output it had not finished was not written"
                     );
                     std::process::exit(2);
                 }
