@@ -163,10 +163,24 @@ fn replace(
         early.finish()?;
         file.sync_all()
     })();
+    // The old file's last link goes with the rename, and the kernel frees its pages then: for a
+    // large file a tenth of a second or more the caller would wait for. Held open across the
+    // rename, it is freed when a helper thread closes it.
+    let old = existing
+        .filter(|m| m.len() >= FREE_AFTER_BYTES)
+        .and_then(|_| File::open(target).ok());
     let result = result.and_then(|()| temp.persist(target).map(drop).map_err(|e| e.error));
     unregister(&registered);
+    if let Some(old) = old {
+        let _ = std::thread::Builder::new()
+            .name("foon-old-output".into())
+            .spawn(move || drop(old));
+    }
     result
 }
+
+/// An old output at least this large is freed off the writing thread.
+const FREE_AFTER_BYTES: u64 = 32 << 20;
 
 fn register(path: &Path) {
     if let Ok(mut list) = TEMPORARIES.lock() {
