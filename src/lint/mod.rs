@@ -725,7 +725,7 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
                 let parts = options.parts(source);
                 // Read whole to cut it: its pages come back part by part
                 // ([`crate::source::SourceText::release`]).
-                source.text.release(0..source.text.len());
+                source.text.release_all();
                 let count = parts.len();
                 work.extend(parts.into_iter().enumerate().map(|(i, part)| Work::Text {
                     file,
@@ -740,13 +740,11 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
             use crate::json::lower::{JsonLinted, check_json};
             let mut network = Network::new();
             let mut words = vocabulary::Vocabulary::default();
-            match check_json(
-                db.get(*file),
-                *file,
-                &mut network,
-                options,
-                Some(&mut words),
-            ) {
+            let source = db.get(*file);
+            let linted = check_json(source, *file, &mut network, options, Some(&mut words));
+            // Read whole: only the report's excerpts are needed of it now.
+            source.text.release_all();
+            match linted {
                 JsonLinted::Objects(found) => Done::Diagnostics(found),
                 JsonLinted::Units(linted) => Done::Json {
                     diagnostics: linted.diagnostics,

@@ -212,8 +212,9 @@ pub fn merge_while<R>(
     for (file, source) in db.iter() {
         let parts = if crate::FileKind::of(source) == crate::FileKind::Text {
             let parts = lint_options.parts(source);
-            // Read whole to cut it: its pages come back part by part ([`crate::source::SourceText::release`]).
-            source.text.release(0..source.text.len());
+            // Read whole to cut it: its pages come back part by part
+            // ([`crate::source::SourceText::release`]).
+            source.text.release_all();
             parts
         } else {
             vec![crate::syntax::Part::whole(source)]

@@ -373,8 +373,7 @@ pub fn write_marked_diagnostics(
         if let Some(done) = last_file.replace(d.file)
             && done != d.file
         {
-            let text = &db.get(done).text;
-            text.release(0..text.len());
+            db.get(done).text.release_all();
         }
         let (files, diagnostic) = to_codespan(db, d, fixable(d));
         term::emit_to_write_style(out, &config, &files, &diagnostic).map_err(|e| match e {

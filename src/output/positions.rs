@@ -90,8 +90,7 @@ impl<'a> Positions<'a> {
     fn cursor(&mut self, file: FileId) -> &mut Cursor<'a> {
         if self.primary.as_ref().is_none_or(|(f, _)| *f != file) {
             if let Some((done, _)) = self.primary {
-                let text = &self.db.get(done).text;
-                text.release(0..text.len());
+                self.db.get(done).text.release_all();
             }
             self.primary = Some((file, Cursor::at_start(self.db.get(file))));
             self.released = 0;

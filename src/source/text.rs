@@ -110,6 +110,11 @@ impl SourceText {
         };
     }
 
+    /// [`SourceText::release`] of the whole text.
+    pub fn release_all(&self) {
+        self.release(0..self.len());
+    }
+
     /// The text as a string of its own (a copy when mapped).
     pub fn into_string(self) -> String {
         match self.0 {
