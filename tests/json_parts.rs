@@ -131,3 +131,58 @@ fn the_public_corpus_json_lints_the_same_in_parts() {
         );
     }
 }
+
+/// A JSON document's units are written as text in chunks on all cores: a finding in any unit,
+/// on either side of a chunk's end, points into that unit's record.
+#[test]
+fn findings_point_into_their_own_records_across_chunks() {
+    let unit =
+        |i: usize| format!("O\tthing {i}\t1\nS\twhole\nM\tcut\nO\tthing {i}\t1\nS\tchopped\n//\n");
+    let mut text = String::new();
+    for i in 0..9_000 {
+        // Unit 5000 repeats unit 10 (F503, a rule of the text).
+        text += &unit(if i == 5_000 { 10 } else { i });
+    }
+    let db = as_json("network.json", text);
+    let mut json = db.get(FileId(0)).text.to_string();
+    // Labels JSON can hold and FOON text cannot (F804), at chunk ends.
+    for i in [4_095, 4_096, 8_999] {
+        json = json.replace(&format!("\"thing {i}\""), &format!("\"thing\\t{i}\""));
+    }
+    let mut db = SourceDb::new();
+    db.add(Source::new("network.json", json.clone()));
+    let report = foon::lint::lint(&db);
+    let slice = |d: &foon::Diagnostic| &json[d.span.range()];
+    let tabbed: Vec<&str> = report
+        .diagnostics
+        .iter()
+        .filter(|d| d.code() == "F804")
+        .map(slice)
+        .collect();
+    assert_eq!(
+        tabbed,
+        [
+            "\"thing\\t4095\"",
+            "\"thing\\t4095\"",
+            "\"thing\\t4096\"",
+            "\"thing\\t4096\"",
+            "\"thing\\t8999\"",
+            "\"thing\\t8999\""
+        ]
+    );
+    // The repeat's finding is inside unit 5000's record: after unit 4999's labels, before
+    // unit 5001's.
+    let repeat = report
+        .diagnostics
+        .iter()
+        .find(|d| d.code() == "F503")
+        .expect("the repeated unit");
+    let after = json.find("\"thing 4999\"").expect("unit 4999");
+    let before = json.find("\"thing 5001\"").expect("unit 5001");
+    assert!(
+        after < repeat.span.start as usize && (repeat.span.end as usize) < before,
+        "F503 at {:?}: {}",
+        repeat.span,
+        slice(repeat)
+    );
+}

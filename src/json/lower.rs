@@ -55,11 +55,19 @@ pub fn check_json(
     let units = match content {
         JsonContent::Objects(records) => {
             let mut found = utf8;
-            found.extend(super::objects::check(source, file, &records));
+            let (body, bom) = super::without_bom(&source.text);
+            found.extend(super::objects::check(
+                source,
+                file,
+                &records,
+                &locate(body, bom),
+            ));
             return JsonLinted::Objects(found);
         }
         JsonContent::Units(units) => units,
     };
+    // After the records, not beside them: the two would be alive at once (1.1 GB more for a
+    // 1.46 GB document).
     let (body, bom) = super::without_bom(&source.text);
     let positions = locate(body, bom);
     let places = Places {
@@ -72,24 +80,24 @@ pub fn check_json(
     // For each line of `text`, the span in the JSON it stands for.
     let mut line_spans: Vec<Span> = Vec::new();
     let mut rendered: Vec<bool> = Vec::with_capacity(units.len());
-    let mut cache = crate::output::text::StateCache::default();
-    for (i, unit) in units.iter().enumerate() {
-        let before = diagnostics.len();
-        check_writable(unit, i, &scratch, &places, file, &mut diagnostics);
-        if diagnostics.len() > before {
-            rendered.push(false);
-            continue;
-        }
-        rendered.push(true);
-        let start = text.len();
-        crate::output::text::write_unit_cached(&mut text, unit, &scratch, &[], &mut cache);
-        let spans = unit_line_spans(unit, i, &scratch, &places);
-        if memchr::memchr_iter(b'\n', &text.as_bytes()[start..]).count() == spans.len() {
-            line_spans.extend(spans);
-        } else {
-            // Not expected (checked values are single-line); the unit's record stands in.
-            let n = memchr::memchr_iter(b'\n', &text.as_bytes()[start..]).count();
-            line_spans.extend(std::iter::repeat_n(places.unit(i), n));
+    // Chunks of units written on all cores, a few per core at a time (so that only those are
+    // alive beside the text), joined in order.
+    let batch = WRITE_CHUNK * 4 * rayon::current_num_threads().max(1);
+    for (b, units) in units.chunks(batch).enumerate() {
+        use rayon::prelude::*;
+        let written: Vec<Written> = units
+            .par_chunks(WRITE_CHUNK)
+            .enumerate()
+            .map(|(c, chunk)| {
+                let first = b * batch + c * WRITE_CHUNK;
+                write_units(chunk, first, &scratch, &places, file)
+            })
+            .collect();
+        for chunk in written {
+            diagnostics.extend(chunk.diagnostics);
+            text.push_str(&chunk.text);
+            line_spans.extend(chunk.line_spans);
+            rendered.extend(chunk.rendered);
         }
     }
     let synthetic = Source::new(source.name.clone(), text);
@@ -156,6 +164,59 @@ pub fn check_json(
         units: out_units,
         allows: Vec::new(),
     })
+}
+
+/// Units written as text by one task of [`check_json`].
+const WRITE_CHUNK: usize = 4096;
+
+/// The text of a run of units, with what [`check_json`] keeps of each.
+struct Written {
+    text: String,
+    /// For each line of `text`, the span in the JSON it stands for.
+    line_spans: Vec<Span>,
+    /// For each unit, whether it was written (a unit with a value text cannot hold is not).
+    rendered: Vec<bool>,
+    diagnostics: Vec<Diagnostic>,
+}
+
+/// Writes `units` (the first is unit `first` of the document) as FOON text, each unit's values
+/// checked first (F804).
+fn write_units(
+    units: &[FunctionalUnit],
+    first: usize,
+    scratch: &Network,
+    places: &Places,
+    file: FileId,
+) -> Written {
+    let mut out = Written {
+        text: String::new(),
+        line_spans: Vec::new(),
+        rendered: Vec::with_capacity(units.len()),
+        diagnostics: Vec::new(),
+    };
+    let mut cache = crate::output::text::StateCache::default();
+    for (k, unit) in units.iter().enumerate() {
+        let i = first + k;
+        let before = out.diagnostics.len();
+        check_writable(unit, i, scratch, places, file, &mut out.diagnostics);
+        if out.diagnostics.len() > before {
+            out.rendered.push(false);
+            continue;
+        }
+        out.rendered.push(true);
+        let start = out.text.len();
+        crate::output::text::write_unit_cached(&mut out.text, unit, scratch, &[], &mut cache);
+        let spans = unit_line_spans(unit, i, scratch, places);
+        let lines = memchr::memchr_iter(b'\n', &out.text.as_bytes()[start..]).count();
+        if lines == spans.len() {
+            out.line_spans.extend(spans);
+        } else {
+            // Not expected (checked values are single-line); the unit's record stands in.
+            out.line_spans
+                .extend(std::iter::repeat_n(places.unit(i), lines));
+        }
+    }
+    out
 }
 
 /// Paths of the records of one shape.

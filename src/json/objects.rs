@@ -45,13 +45,18 @@ const OBJECT_RULES: &[&Rule] = &[
     &style::F704,
 ];
 
-/// The diagnostics of a kitchen or goal list already read as `records` from `source`.
-pub fn check(source: &Source, file: FileId, records: &[ObjectRecord]) -> Vec<Diagnostic> {
-    let (body, bom) = super::without_bom(&source.text);
-    let positions = locate(body, bom);
+/// The diagnostics of a kitchen or goal list already read as `records` from `source`, whose
+/// values are at `positions`.
+pub fn check(
+    source: &Source,
+    file: FileId,
+    records: &[ObjectRecord],
+    positions: &Positions,
+) -> Vec<Diagnostic> {
+    let (_, bom) = super::without_bom(&source.text);
     let document = Span::new(bom, (bom + 1).min(source.text.len()));
     let mut writer = Writer {
-        positions: &positions,
+        positions,
         json: &source.text,
         document,
         text: String::new(),
@@ -114,7 +119,7 @@ pub fn check(source: &Source, file: FileId, records: &[ObjectRecord]) -> Vec<Dia
         out.push(d);
     }
     out.append(&mut unwritable);
-    duplicates(records, &positions, document, file, &mut out);
+    duplicates(records, positions, document, file, &mut out);
     out.sort_by_key(|d| (d.span.start, d.span.end, d.code()));
     out
 }
@@ -492,7 +497,8 @@ pub fn read_list(source: &Source, file: FileId) -> ObjectList {
     match super::read(source, file, &mut scratch) {
         Ok(super::JsonContent::Objects(records)) => {
             let mut diagnostics = super::lower::invalid_utf8(source, file);
-            diagnostics.extend(check(source, file, &records));
+            let (body, bom) = super::without_bom(&source.text);
+            diagnostics.extend(check(source, file, &records, &locate(body, bom)));
             ObjectList::Read {
                 records,
                 diagnostics,
