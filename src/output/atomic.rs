@@ -200,7 +200,7 @@ fn unregister(path: &Path) {
 /// written and then ends the process as the signal would have. For binaries; call once.
 ///
 /// A SIGBUS too: it means a mapped input ([`crate::source::SourceText`]) was truncated while
-/// it was read. The thread that read it waits in [`on_bus_error`] while this one removes the
+/// it was read. The thread that read it waits in `on_bus_error` while this one removes the
 /// temporary files and ends the run with a message and exit code 2, not a bare "Bus error".
 pub fn remove_temporaries_on_signals() -> io::Result<()> {
     use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};

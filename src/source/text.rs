@@ -1,14 +1,15 @@
-//! The text of a [`super::Source`]: a string, or for a large file its pages mapped from the
-//! page cache. A mapped text is never copied into the heap, and the pages of a part already
-//! read can be handed back ([`SourceText::release`]): a 289 MB network then costs the process
-//! the parts in flight, not 289 MB more for the whole of it. What is released is read again
-//! from the page cache if it is needed later (a report's lines), so releasing changes no result.
+//! The text of a [`super::Source`]: a string, or a file's pages mapped from the page cache.
+//! A mapped text is never copied into the heap, and the pages of a part already read can be
+//! handed back ([`SourceText::release`]): a 289 MB network then costs the process the parts in
+//! flight, not 289 MB more for the whole of it. What is released is read again from the page
+//! cache if it is needed later (a report's lines), so releasing changes no result.
 //!
-//! A mapping shows the file as it is: a file changed while foon reads it reads as what it
-//! became, and one truncated under it ends the process with SIGBUS, as with any tool that maps
-//! its input (ripgrep maps large files too). Only regular files are mapped, and only large ones
-//! ([`super::super::workspace`] decides); every output foon replaces is a new file renamed over
-//! the old, so foon's own writes never change a mapped file.
+//! A mapping shows the file as it is, as with any tool that maps its input (ripgrep maps large
+//! files too): a file changed while foon reads it reads as what it became (its bytes were checked
+//! to be UTF-8 when it was mapped, and are trusted to stay so), and reading past the end of one
+//! truncated under it raises SIGBUS, which `output::atomic::remove_temporaries_on_signals` turns
+//! into a read error. Which files are mapped is decided in [`crate::workspace`]: regular files
+//! of 64 KiB or more, read by a command that does not write them in place.
 
 use std::ops::{Deref, Range};
 use std::sync::Arc;
@@ -125,7 +126,8 @@ impl SourceText {
 }
 
 fn mapped_str(mapped: &Mapped) -> &str {
-    // SAFETY: `SourceText::mapped` checked that the bytes are UTF-8.
+    // SAFETY: `SourceText::mapped` checked that the bytes are UTF-8; that a file stays as it
+    // was while foon reads it is the caveat of the module documentation.
     unsafe { std::str::from_utf8_unchecked(&mapped.map) }
 }
 
