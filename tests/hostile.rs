@@ -641,6 +641,14 @@ fn injection_cases() -> Vec<(&'static str, String)> {
             )])),
         ),
         (
+            "a state name that text reads as a name and a related object",
+            subgraph_json(serde_json::json!([unit_json(
+                serde_json::json!({"label": "egg", "moves": true,
+                    "states": [{"name": "under [pan]"}]}),
+                "crack"
+            )])),
+        ),
+        (
             "an escape sequence in a public list label",
             serde_json::json!([{"input_nodes": [{"label": "egg\u{1b}]0;owned\u{7}"}],
                 "motion_node": "crack", "output_nodes": [{"label": "egg"}]}])

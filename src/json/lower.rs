@@ -5,7 +5,8 @@
 //!
 //! A value that FOON text cannot hold (a newline, TAB or control character; a bracket or brace
 //! in a related object or ingredient; a comma inside an ingredient or related object; a
-//! `*` ending a motion; a category without a moves flag) is an error of its own (F804), and its unit is not written as text: the text
+//! `*` ending a motion; a state name without a value that text reads as one with a related
+//! value; a category without a moves flag) is an error of its own (F804), and its unit is not written as text: the text
 //! would say something else than the JSON does.
 //!
 //! Linear in the document: one serde pass, one position pass, the text rules' own cost.
@@ -349,6 +350,21 @@ fn unwritable(text: &str, role: Role) -> Option<&'static str> {
     None
 }
 
+/// Whether a state line of `name` alone would read back as a name and a related value: the
+/// parser takes `S⇥under [pan]` for `S⇥under⇥[pan]` written with a space (F702), as
+/// `syntax::parser` does for a state field with a space before its first ` [` or ` {`.
+fn reads_as_related(name: &str) -> bool {
+    let name = name.trim();
+    let Some(bracket) = [name.find(" ["), name.find(" {")]
+        .into_iter()
+        .flatten()
+        .min()
+    else {
+        return false;
+    };
+    !name[..bracket + 1].trim_end().is_empty()
+}
+
 /// F804 for every value of `unit` that FOON text cannot hold.
 fn check_writable(
     unit: &FunctionalUnit,
@@ -397,6 +413,12 @@ fn check_writable(
                     report(record, "state", name, "nothing (a state needs a name)");
                 }
                 match &state.relation {
+                    Relation::None if reads_as_related(name) => report(
+                        record,
+                        "state",
+                        name,
+                        "a space before a bracket or brace (FOON text reads `name [object]` as a state with a related object)",
+                    ),
                     Relation::None => {}
                     Relation::Object(related) => {
                         let related = symbols.resolve(*related);
@@ -477,8 +499,8 @@ declare_rule! {
         family: Json,
         severity: Error,
         fix: None,
-        summary: "A value in a JSON subgraph, kitchen or goal list cannot be written as FOON text: a line break, TAB or control character, a bracket or brace in a related object, container or ingredient, a comma in an ingredient, a `*` ending a motion, or a category without a moves flag.",
-        explanation: "JSON subgraphs are checked, converted and merged as the FOON text they stand for. A value that text cannot hold would read back as something else (a label holding a newline and `M` injects a motion line; `x,y` becomes two ingredients; `stir*` becomes a composite), so the unit is refused instead. In a kitchen or goal list such an item can never match an object of a network written as text; the finding points at the character itself (the `\\n` escape).",
+        summary: "A value in a JSON subgraph, kitchen or goal list cannot be written as FOON text: a line break, TAB or control character, a bracket or brace in a related object, container or ingredient, a comma in an ingredient, a `*` ending a motion, a state name without a value that reads as one with a related value (`under [pan]`), or a category without a moves flag.",
+        explanation: "JSON subgraphs are checked, converted and merged as the FOON text they stand for. A value that text cannot hold would read back as something else (a label holding a newline and `M` injects a motion line; `x,y` becomes two ingredients; `stir*` becomes a composite; a state named `under [pan]` becomes `under` with the related object `pan`), so the unit is refused instead. In a kitchen or goal list such an item can never match an object of a network written as text; the finding points at the character itself (the `\\n` escape).",
         bad: "{\"format\": \"foon-subgraph\", \"version\": 1, \"units\": [{\"inputs\": [{\"label\": \"egg\\nM\\tfake\", \"moves\": true}], \"motion\": {\"label\": \"crack\"}, \"outputs\": [{\"label\": \"egg\", \"states\": [{\"name\": \"cracked\"}]}]}]}\n",
         good: "{\"format\": \"foon-subgraph\", \"version\": 1, \"units\": [{\"inputs\": [{\"label\": \"egg\", \"moves\": true}], \"motion\": {\"label\": \"crack\"}, \"outputs\": [{\"label\": \"egg\", \"states\": [{\"name\": \"cracked\"}]}]}]}\n",
     }
