@@ -12,6 +12,7 @@ pub mod commands;
 pub mod config;
 pub mod convert;
 pub mod diagnostic;
+pub mod dispose;
 pub mod file_kind;
 pub mod fmt;
 pub mod json;

@@ -185,6 +185,8 @@ pub fn check(args: &LintArgs) -> Result<LintRun, Error> {
     };
     let linted = all.len();
     all.extend(vocabulary);
+    // `--fix` may write a file in place (`--force` on a hard-linked one): only then is every
+    // file copied, not mapped.
     let reading = if args.fix {
         workspace::Reading::Copy
     } else {
@@ -199,8 +201,6 @@ pub fn check(args: &LintArgs) -> Result<LintRun, Error> {
             }
             db
         }
-        // `--fix` may write a file in place (`--force` on a hard-linked one): only then is
-        // every file copied, not mapped.
         None => workspace::read_files_as(&all, reading, &|| {})?,
     };
     let mut options = LintOptions::default();
@@ -379,6 +379,6 @@ pub fn print(run: &LintRun, args: &LintArgs, console: &mut Console) -> CommandRe
 pub fn run(args: &LintArgs, console: &mut Console) -> CommandResult {
     let run = check(args)?;
     let status = print(&run, args, console);
-    super::dispose::dispose(run);
+    crate::dispose::dispose(run);
     status
 }

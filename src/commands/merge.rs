@@ -232,7 +232,7 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
     }
     // Freeing millions of units and the input text one by one would only delay the exit (a
     // tenth of a second at 1M units).
-    super::dispose::dispose((merged, db));
+    crate::dispose::dispose((merged, db));
     Ok(Status::Success)
 }
 

@@ -12,7 +12,6 @@ macro_rules! errln {
 
 pub mod console;
 pub mod convert;
-pub mod dispose;
 pub mod explain;
 pub mod fmt;
 pub mod lint;

@@ -613,8 +613,8 @@ pub fn plan_each(
         kitchen,
         ..
     } = problem;
-    super::dispose::dispose((steps, producers, consumers, kitchen, reach));
-    super::dispose::dispose(planner);
+    crate::dispose::dispose((steps, producers, consumers, kitchen, reach));
+    crate::dispose::dispose(planner);
     Ok(exit)
 }
 

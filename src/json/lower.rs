@@ -159,6 +159,8 @@ pub fn check_json(
         out_units.push(LintedUnit { model, span, line });
     }
     diagnostics.sort_by_key(|d| (d.span.start, d.span.end, d.code()));
+    // Read and checked: only a report's excerpts need the document now.
+    source.text.release_all();
     JsonLinted::Units(LintedFile {
         diagnostics,
         id_uses: Vec::new(),

@@ -133,9 +133,13 @@ impl LintOptions {
             .unwrap_or_else(known_motions::KnownMotions::shared_bundled)
     }
 
-    /// The parts `source` is linted in ([`syntax::split`]).
+    /// The parts `source` is linted in ([`syntax::split`]). Cutting reads the whole text: its
+    /// pages are handed back here, and come back part by part as [`check_part`] reads them
+    /// ([`crate::source::SourceText::release`]).
     pub fn parts(&self, source: &Source) -> Vec<syntax::Part> {
-        syntax::split(source, self.part_bytes.unwrap_or(PART_BYTES))
+        let parts = syntax::split(source, self.part_bytes.unwrap_or(PART_BYTES));
+        source.text.release_all();
+        parts
     }
 }
 
@@ -313,6 +317,20 @@ pub struct CheckedPart {
 /// it into `network` and runs every rule that looks at a line, an object or a unit. Rules that
 /// look at the whole file are [`FileChecks`]'; those over the whole run are [`lint_with`]'s.
 pub fn check_part(
+    source: &Source,
+    file: FileId,
+    part: &syntax::Part,
+    network: &mut Network,
+    options: &LintOptions,
+    vocabulary: Option<&mut vocabulary::Vocabulary>,
+) -> CheckedPart {
+    let checked = check_part_text(source, file, part, network, options, vocabulary);
+    // Read and checked: only a report's excerpts need its text now.
+    source.text.release(part.bytes.clone());
+    checked
+}
+
+fn check_part_text(
     source: &Source,
     file: FileId,
     part: &syntax::Part,
@@ -723,9 +741,6 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
             crate::FileKind::Rates => work.push(Work::Rates(file)),
             crate::FileKind::Text => {
                 let parts = options.parts(source);
-                // Read whole to cut it: its pages come back part by part
-                // ([`crate::source::SourceText::release`]).
-                source.text.release_all();
                 let count = parts.len();
                 work.extend(parts.into_iter().enumerate().map(|(i, part)| Work::Text {
                     file,
@@ -740,11 +755,13 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
             use crate::json::lower::{JsonLinted, check_json};
             let mut network = Network::new();
             let mut words = vocabulary::Vocabulary::default();
-            let source = db.get(*file);
-            let linted = check_json(source, *file, &mut network, options, Some(&mut words));
-            // Read whole: only the report's excerpts are needed of it now.
-            source.text.release_all();
-            match linted {
+            match check_json(
+                db.get(*file),
+                *file,
+                &mut network,
+                options,
+                Some(&mut words),
+            ) {
                 JsonLinted::Objects(found) => Done::Diagnostics(found),
                 JsonLinted::Units(linted) => Done::Json {
                     diagnostics: linted.diagnostics,
@@ -760,11 +777,10 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
             // A network of the part's own: nothing of it outlives the part.
             let mut network = Network::new();
             let mut words = vocabulary::Vocabulary::default();
-            let checked = check_part(source, *file, part, &mut network, options, Some(&mut words));
-            source.text.release(part.bytes.clone());
+            let part = check_part(source, *file, part, &mut network, options, Some(&mut words));
             Done::Text {
                 file: *file,
-                part: checked,
+                part,
                 words,
                 last: *last,
             }

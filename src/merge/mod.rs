@@ -211,11 +211,7 @@ pub fn merge_while<R>(
     let mut pieces = Vec::with_capacity(db.len());
     for (file, source) in db.iter() {
         let parts = if crate::FileKind::of(source) == crate::FileKind::Text {
-            let parts = lint_options.parts(source);
-            // Read whole to cut it: its pages come back part by part
-            // ([`crate::source::SourceText::release`]).
-            source.text.release_all();
-            parts
+            lint_options.parts(source)
         } else {
             vec![crate::syntax::Part::whole(source)]
         };
@@ -236,10 +232,12 @@ pub fn merge_while<R>(
     crate::pipeline::map_in_order(
         &pieces,
         |piece| {
-            let source = db.get(piece.file);
-            let read = read_piece(piece, source, &lint_options, options.skip_vocabulary);
-            source.text.release(piece.part.bytes.clone());
-            read
+            read_piece(
+                piece,
+                db.get(piece.file),
+                &lint_options,
+                options.skip_vocabulary,
+            )
         },
         |(file, last, file_read)| {
             state.absorb(file, file_read, options.skip_invalid);

@@ -172,9 +172,7 @@ fn replace(
     let result = result.and_then(|()| temp.persist(target).map(drop).map_err(|e| e.error));
     unregister(&registered);
     if let Some(old) = old {
-        let _ = std::thread::Builder::new()
-            .name("foon-old-output".into())
-            .spawn(move || drop(old));
+        crate::dispose::dispose(old);
     }
     result
 }
