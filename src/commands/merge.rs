@@ -1,8 +1,10 @@
 //! `foon merge`: subgraphs into one network, without duplicate units.
 
 use super::{CommandResult, Console, Dialect, Status};
-use crate::merge::{Level, MergeOptions};
-use crate::output::atomic::WriteOptions;
+use crate::merge::{
+    Level, MergeOptions, MergeRefused, MergeStopped, Merged, NetworkFormat, UnitWriter,
+};
+use crate::output::atomic::{self, WriteOptions};
 use crate::output::human;
 use crate::output::plural::count;
 use crate::{Diagnostic, Severity, workspace};
@@ -126,38 +128,49 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
     bar.set_message("merging");
     let provenance = args.provenance;
     let write_options = WriteOptions { force: args.force };
-    // The network is written while the label-variant check runs on another thread.
-    let write = |merged: &crate::merge::Merged| {
-        bar.finish_and_clear();
-        if merged.stats.files == 0 {
-            return Ok(());
+    // The units are written as the merge finds them, unless they need all their copies first
+    // (provenance) or a refused merge could not take back what it wrote (a device, a pipe or a
+    // file written in place; stdout, unless nothing can refuse).
+    let streamed = !provenance
+        && match &args.output {
+            Some(path) => atomic::replaces_atomically(path, write_options),
+            None => args.skip_invalid,
+        };
+    let merged = if streamed {
+        if args.output.is_none() {
+            // The network scrolls past on the same terminal.
+            bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
         }
-        super::emit_with(
-            console,
-            args.output.as_deref(),
-            write_options,
-            |out| match args.dialect() {
-                Dialect::Txt => crate::merge::write_text(merged, &db, provenance, out),
-                Dialect::Json => crate::merge::write_json(merged, &db, provenance, out),
-            },
-        )
-    };
-    let result =
-        crate::merge::merge_while(&db, &options, &mut |n| bar.set_position(n as u64), write);
-    bar.finish_and_clear();
-    let merged = match result {
-        Ok((merged, written)) => {
-            written?;
-            merged
+        match merge_streamed(args, &db, &options, &bar, console, write_options)? {
+            Ok(merged) => merged,
+            Err(refused) => return report_refused(console, &db, &refused),
         }
-        Err(refused) => {
-            console.diagnostics(&db, &refused.diagnostics)?;
-            errln!(
+    } else {
+        // The network is written while the label-variant check runs on another thread.
+        let write = |merged: &Merged| {
+            bar.finish_and_clear();
+            if merged.stats.files == 0 {
+                return Ok(());
+            }
+            super::emit_with(
                 console,
-                "error: {} in the input; nothing written (fix them, or pass --skip-invalid to drop the units that have them)",
-                count(refused.diagnostics.len(), "lint error", "lint errors")
-            );
-            return Ok(Status::Findings);
+                args.output.as_deref(),
+                write_options,
+                |out| match args.dialect() {
+                    Dialect::Txt => crate::merge::write_text(merged, &db, provenance, out),
+                    Dialect::Json => crate::merge::write_json(merged, &db, provenance, out),
+                },
+            )
+        };
+        let result =
+            crate::merge::merge_while(&db, &options, &mut |n| bar.set_position(n as u64), write);
+        bar.finish_and_clear();
+        match result {
+            Ok((merged, written)) => {
+                written?;
+                merged
+            }
+            Err(refused) => return report_refused(console, &db, &refused),
         }
     };
     if merged.stats.files == 0 {
@@ -234,6 +247,70 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
     // tenth of a second at 1M units).
     crate::dispose::dispose((merged, db));
     Ok(Status::Success)
+}
+
+/// Merges with the units written as they are found ([`crate::merge::merge_streaming`]): the
+/// merged network is never whole in memory. A refused merge, or one without a subgraph, gives
+/// up the output it began (the temporary file is not renamed into place).
+fn merge_streamed(
+    args: &MergeArgs,
+    db: &crate::SourceDb,
+    options: &MergeOptions,
+    bar: &indicatif::ProgressBar,
+    console: &mut Console,
+    write_options: WriteOptions,
+) -> Result<Result<Merged, MergeRefused>, super::Error> {
+    let format = match args.dialect() {
+        Dialect::Txt => NetworkFormat::Text,
+        Dialect::Json => NetworkFormat::Json,
+    };
+    let mut outcome = None;
+    let written = super::emit_with(console, args.output.as_deref(), write_options, |out| {
+        let mut writer = UnitWriter::new(format, out);
+        let result = crate::merge::merge_streaming(
+            db,
+            options,
+            &mut |n| bar.set_position(n as u64),
+            &mut writer,
+        );
+        bar.finish_and_clear();
+        match result {
+            Ok(merged) if merged.stats.files > 0 => {
+                outcome = Some(Ok(merged));
+                Ok(())
+            }
+            Ok(merged) => {
+                outcome = Some(Ok(merged));
+                Err(std::io::Error::other("no subgraph: nothing to write"))
+            }
+            Err(MergeStopped::Refused(refused)) => {
+                outcome = Some(Err(refused));
+                Err(std::io::Error::other("refused: nothing to write"))
+            }
+            Err(MergeStopped::Write(error)) => Err(error),
+        }
+    });
+    match outcome {
+        Some(Ok(merged)) if merged.stats.files > 0 => written.map(|()| Ok(merged)),
+        // The error is the one the merge gave to drop the output.
+        Some(done) => Ok(done),
+        None => Err(written.err().unwrap_or_else(|| "the merge stopped".into())),
+    }
+}
+
+/// The errors that refused a merge, and that nothing was written.
+fn report_refused(
+    console: &mut Console,
+    db: &crate::SourceDb,
+    refused: &MergeRefused,
+) -> CommandResult {
+    console.diagnostics(db, &refused.diagnostics)?;
+    errln!(
+        console,
+        "error: {} in the input; nothing written (fix them, or pass --skip-invalid to drop the units that have them)",
+        count(refused.diagnostics.len(), "lint error", "lint errors")
+    );
+    Ok(Status::Findings)
 }
 
 /// A bar of `len` files on stderr, shown only on a terminal and for a run that takes more than

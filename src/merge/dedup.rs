@@ -4,10 +4,8 @@
 //! another, so a merge of n units costs n lookups and holds no key for the copies it drops.
 
 use super::Level;
-use crate::diagnostic::Diagnostic;
 use crate::model::hash32::{self, spread};
 use crate::model::{FunctionalUnit, Network, Object, ObjectId, Relation, State};
-use crate::rule::declare_rule;
 use hashbrown::HashTable;
 use hashbrown::hash_table::Entry;
 use std::hash::BuildHasher;
@@ -83,66 +81,6 @@ impl Deduplicator {
     }
 }
 
-/// Reports what differs between the kept copy of a unit and a later copy (as info: the kept
-/// copy's values are written).
-pub(super) fn report_conflicts(
-    first: &FunctionalUnit,
-    copy: &FunctionalUnit,
-    network: &Network,
-    out: &mut Vec<Diagnostic>,
-) {
-    let flags = |u: &FunctionalUnit| {
-        let mut f: Vec<(ObjectId, Option<bool>, bool)> = u
-            .inputs
-            .iter()
-            .map(|o| (o.object, o.moves, true))
-            .chain(u.outputs.iter().map(|o| (o.object, o.moves, false)))
-            .collect();
-        f.sort_unstable();
-        f
-    };
-    // Copies are nearly always written in the same order: then no sorting is needed.
-    let in_order = |a: &[crate::model::UnitObject], b: &[crate::model::UnitObject]| {
-        a.len() == b.len()
-            && a.iter()
-                .zip(b)
-                .all(|(x, y)| x.object == y.object && x.moves == y.moves)
-    };
-    let same_flags = (in_order(&first.inputs, &copy.inputs)
-        && in_order(&first.outputs, &copy.outputs))
-        || flags(first) == flags(copy);
-    let motion = network.symbols.resolve(copy.motion.label);
-    if !same_flags {
-        out.push(
-            Diagnostic::new(
-                &F951,
-                copy.origin.file,
-                copy.motion.span,
-                format!("a copy of this `{motion}` unit has other moves flags"),
-            )
-            .with_label("this copy is merged into the first")
-            .with_secondary(first.origin.file, first.motion.span, "the copy kept")
-            .with_note("the kept copy's flags are written"),
-        );
-    }
-    if first.motion.composite != copy.motion.composite {
-        out.push(
-            Diagnostic::new(
-                &F952,
-                copy.origin.file,
-                copy.motion.span,
-                format!("composite marker differs between copies of this `{motion}` unit"),
-            )
-            .with_label(if copy.motion.composite {
-                "composite here"
-            } else {
-                "not composite here"
-            })
-            .with_secondary(first.origin.file, first.motion.span, "the copy kept"),
-        );
-    }
-}
-
 /// Maps objects to the coarser objects a lower level compares, memoized per object.
 struct Coarsener {
     level: Level,
@@ -182,33 +120,5 @@ impl Coarsener {
         }
         self.memo[id.0 as usize] = Some(mapped);
         mapped
-    }
-}
-
-// The rules reported here.
-
-declare_rule! {
-    F951 {
-        name: "merge-flag-conflict",
-        family: Merge,
-        severity: Info,
-        fix: None,
-        summary: "Two copies of one unit differ in their moves flags.",
-        explanation: "Merging keeps the first copy; the other copy's flags are lost. Usually one annotator marked a utensil as moving and another did not.",
-        bad: "O\tknife\t1 ... (a.txt)   O\tknife\t0 ... (b.txt), otherwise the same unit",
-        good: "the same flags in both files",
-    }
-}
-
-declare_rule! {
-    F952 {
-        name: "merge-composite-conflict",
-        family: Merge,
-        severity: Info,
-        fix: None,
-        summary: "One copy of a unit marks its motion composite (`*`) and another does not.",
-        explanation: "Merging keeps the first copy's marker.",
-        bad: "M\tpour*  (a.txt)   M\tpour  (b.txt)",
-        good: "the same marker in both files",
     }
 }

@@ -7,13 +7,19 @@
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::json;
 use crate::lint::{self, LintOptions, vocabulary::Vocabulary};
+use crate::model::FunctionalUnit;
 use crate::model::Network;
 use crate::source::{FileId, SourceDb};
-use dedup::{Deduplicator, report_conflicts};
+use conflicts::{KeptUnit, report_conflicts};
+use dedup::Deduplicator;
+use std::ops::ControlFlow;
 
+mod conflicts;
 mod dedup;
+mod write;
 
-pub use dedup::{F951, F952};
+pub use conflicts::{F951, F952};
+pub use write::{NetworkFormat, UnitWriter, to_json, to_text, write_json, write_text};
 
 /// Whether merge shows `d` in full whatever its severity: the findings about the merged
 /// network itself (ids across files, copies that differ, label variants). Other warnings are
@@ -156,8 +162,10 @@ impl<'a> IntoIterator for &'a Sources {
 /// A merged network: the distinct units in first-seen order, each with every copy's origin.
 #[derive(Debug, Clone)]
 pub struct Merged {
+    /// The merged network; empty when its units were streamed ([`merge_streaming`]).
     pub network: Network,
-    /// For each unit of `network.units`, the copies merged into it, first one first.
+    /// For each unit of `network.units`, the copies merged into it, first one first (none
+    /// when the units were streamed).
     pub sources: Sources,
     pub stats: MergeStats,
     /// Units dropped with `skip_invalid`.
@@ -199,6 +207,95 @@ pub fn merge_while<R>(
     progress: &mut dyn FnMut(usize),
     meanwhile: impl FnOnce(&Merged) -> R,
 ) -> Result<(Merged, R), MergeRefused> {
+    let (mut merged, vocabulary) = match absorb_all(db, options, progress, None) {
+        Ok(absorbed) => absorbed,
+        Err(MergeStopped::Refused(refused)) => return Err(refused),
+        Err(MergeStopped::Write(_)) => unreachable!("a merge without a sink writes nothing"),
+    };
+    let (variants, result) = std::thread::scope(|scope| {
+        let check = scope.spawn(move || {
+            let mut found = Vec::new();
+            vocabulary.check(&mut found);
+            found
+        });
+        let result = meanwhile(&merged);
+        // A panic in the check is a bug: passed on as it is.
+        let found = check
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        (found, result)
+    });
+    add_variants(&mut merged, variants);
+    Ok((merged, result))
+}
+
+/// Receives the distinct units of a streaming merge ([`merge_streaming`]), in order, a batch
+/// at a time, with the network that holds their objects; [`UnitWriter`] writes them.
+pub trait UnitSink {
+    fn write(&mut self, network: &Network, units: &[FunctionalUnit]) -> std::io::Result<()>;
+    /// Called once after the last batch, unless the merge was refused or read no subgraph.
+    fn finish(&mut self, network: &Network) -> std::io::Result<()>;
+}
+
+/// Why a streaming merge stopped.
+#[derive(Debug)]
+pub enum MergeStopped {
+    /// As [`merge`] refuses: whatever the sink was given must be thrown away.
+    Refused(MergeRefused),
+    /// The sink failed; nothing after the failed batch was read.
+    Write(std::io::Error),
+}
+
+/// Distinct units handed to the sink at a time: a few parts' worth, so that rendering them
+/// keeps all cores busy (a part of a large file holds about 3,500 units).
+const STREAM_BATCH: usize = 16_384;
+
+/// [`merge_with_progress`] that hands each distinct unit to `sink` as soon as it is known to be
+/// new, instead of keeping it: a million-unit merge then holds its objects and a 24-byte
+/// summary of each unit, not the units. Copies of a unit need nothing of the kept unit but
+/// that summary. There is no provenance: a unit is written before its later copies are read.
+///
+/// The returned [`Merged`] has an empty network and no sources: its units went to the sink,
+/// and its objects are freed as soon as the sink has finished, before the label-variant
+/// check, the last and largest step, runs. Everything else is as [`merge`] returns it.
+///
+/// A refused merge may have handed units to the sink already; the caller discards them (an
+/// output replaced atomically is simply not renamed into place).
+pub fn merge_streaming(
+    db: &SourceDb,
+    options: &MergeOptions,
+    progress: &mut dyn FnMut(usize),
+    sink: &mut dyn UnitSink,
+) -> Result<Merged, MergeStopped> {
+    let (mut merged, vocabulary) = absorb_all(db, options, progress, Some(&mut *sink))?;
+    if merged.stats.files > 0 {
+        sink.finish(&merged.network).map_err(MergeStopped::Write)?;
+    }
+    drop(std::mem::take(&mut merged.network));
+    let mut variants = Vec::new();
+    vocabulary.check(&mut variants);
+    add_variants(&mut merged, variants);
+    Ok(merged)
+}
+
+/// Adds the label variants to `merged`'s findings and sorts them all.
+fn add_variants(merged: &mut Merged, variants: Vec<Diagnostic>) {
+    // A stable sort: the order of one sort of all the findings (the key's code tells an F961
+    // from every other finding, and the F961s keep their order).
+    merged.diagnostics.extend(variants);
+    merged
+        .diagnostics
+        .sort_by_key(|d| (d.file, d.span.start, d.code()));
+}
+
+/// Reads and absorbs every source of `db`: the merged network (its units handed to `sink`
+/// when there is one) without the label-variant findings, and the vocabulary to find them in.
+fn absorb_all(
+    db: &SourceDb,
+    options: &MergeOptions,
+    progress: &mut dyn FnMut(usize),
+    sink: Option<&mut dyn UnitSink>,
+) -> Result<(Merged, Vocabulary), MergeStopped> {
     // Files, and the parts of large files, are read, linted and lowered in parallel, each into a
     // network of its own; they are then absorbed into one network in order, so the result does
     // not depend on threads. A few pieces per thread at a time, so that only a few pieces' own
@@ -222,14 +319,18 @@ pub fn merge_while<R>(
             last: i + 1 == count,
         }));
     }
-    let mut state = Absorbed::new(options.level);
+    let streaming = sink.is_some();
+    let mut state = Absorbed::new(options.level, sink);
     // A unit takes a dozen lines or more: room for all, so the list of a large merge is not
     // copied as it grows (untouched room costs no memory).
     let lines: usize = db.iter().map(|(_, s)| s.line_count()).sum();
-    state.reader.units.reserve(lines / 12);
-    state.first.reserve(lines / 12);
+    if !streaming {
+        state.reader.units.reserve(lines / 12);
+        state.first.reserve(lines / 12);
+    }
+    state.kept.reserve(lines / 12);
     let mut absorbed = 0;
-    crate::pipeline::map_in_order(
+    crate::pipeline::map_in_order_until(
         &pieces,
         |piece| {
             read_piece(
@@ -246,12 +347,16 @@ pub fn merge_while<R>(
                 absorbed += 1;
                 progress(absorbed);
             }
+            state.write_pending(STREAM_BATCH)
         },
     );
+    let _ = state.write_pending(0);
     let Absorbed {
         reader,
         first,
         more,
+        kept,
+        stream,
         mut diagnostics,
         id_uses,
         vocabulary,
@@ -262,17 +367,20 @@ pub fn merge_while<R>(
         dedup,
         file_checks,
     } = state;
+    if let Some(error) = stream.and_then(|s| s.failed) {
+        return Err(MergeStopped::Write(error));
+    }
     // Not needed any more: freed before the output is written.
     drop((dedup, file_checks));
     lint::ids::check_run(&id_uses, &mut diagnostics);
     if refused {
         diagnostics.retain(|d| d.severity == Severity::Error);
         diagnostics.sort_by_key(|d| (d.file, d.span.start, d.code()));
-        return Err(MergeRefused { diagnostics });
+        return Err(MergeStopped::Refused(MergeRefused { diagnostics }));
     }
     diagnostics.retain(|d| d.severity != Severity::Error || options.skip_invalid);
-    let distinct = reader.units.len();
-    let mut merged = Merged {
+    let distinct = kept.len();
+    let merged = Merged {
         network: reader,
         sources: Sources::gather(first, more),
         stats: MergeStats {
@@ -286,32 +394,24 @@ pub fn merge_while<R>(
         skipped,
         diagnostics,
     };
-    let (variants, result) = std::thread::scope(|scope| {
-        let check = scope.spawn(move || {
-            let mut found = Vec::new();
-            vocabulary.check(&mut found);
-            found
-        });
-        let result = meanwhile(&merged);
-        // A panic in the check is a bug: passed on as it is.
-        let found = check
-            .join()
-            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        (found, result)
-    });
-    // A stable sort: the order of one sort of all the findings (the key's code tells an F961
-    // from every other finding, and the F961s keep their order).
-    merged.diagnostics.extend(variants);
-    merged
-        .diagnostics
-        .sort_by_key(|d| (d.file, d.span.start, d.code()));
-    Ok((merged, result))
+    Ok((merged, vocabulary))
+}
+
+/// Where a streaming merge's new units wait to be written.
+struct Stream<'s> {
+    sink: &'s mut dyn UnitSink,
+    pending: Vec<FunctionalUnit>,
+    failed: Option<std::io::Error>,
 }
 
 /// What merge has gathered from the files absorbed so far.
-struct Absorbed {
-    /// The distinct units so far, in first-seen order.
+struct Absorbed<'s> {
+    /// The distinct units so far, in first-seen order (none when they are streamed).
     reader: Network,
+    /// A summary of each distinct unit, for the copies that come later.
+    kept: Vec<KeptUnit>,
+    /// Where new units go instead of `reader`, when they are streamed.
+    stream: Option<Stream<'s>>,
     /// For each unit of `reader`, where its first copy was read.
     first: Vec<Provenance>,
     /// The later copies of kept units: `(unit, where)`, in the order they were read.
@@ -328,10 +428,17 @@ struct Absorbed {
     skipped: Vec<FileId>,
 }
 
-impl Absorbed {
-    fn new(level: Level) -> Absorbed {
+impl<'s> Absorbed<'s> {
+    fn new(level: Level, sink: Option<&'s mut dyn UnitSink>) -> Absorbed<'s> {
         Absorbed {
             reader: Network::default(),
+            kept: Vec::new(),
+            stream: sink.map(|sink| Stream {
+                sink,
+                // Room for a batch and the piece that fills it: never reallocated.
+                pending: Vec::with_capacity(STREAM_BATCH + STREAM_BATCH / 2),
+                failed: None,
+            }),
             first: Vec::new(),
             more: Vec::new(),
             dedup: Deduplicator::new(level),
@@ -343,6 +450,34 @@ impl Absorbed {
             dropped: Vec::new(),
             refused: false,
             skipped: Vec::new(),
+        }
+    }
+
+    /// Hands the units waiting to be streamed to the sink once there are `at_least` of them;
+    /// breaks when the sink fails. A refused merge writes nothing more.
+    fn write_pending(&mut self, at_least: usize) -> ControlFlow<()> {
+        let Some(stream) = &mut self.stream else {
+            return ControlFlow::Continue(());
+        };
+        if stream.failed.is_some() {
+            return ControlFlow::Break(());
+        }
+        if self.refused {
+            stream.pending = Vec::new();
+            return ControlFlow::Continue(());
+        }
+        if stream.pending.is_empty() || stream.pending.len() < at_least {
+            return ControlFlow::Continue(());
+        }
+        match stream.sink.write(&self.reader, &stream.pending) {
+            Ok(()) => {
+                stream.pending.clear();
+                ControlFlow::Continue(())
+            }
+            Err(error) => {
+                stream.failed = Some(error);
+                ControlFlow::Break(())
+            }
         }
     }
 
@@ -404,13 +539,21 @@ impl Absorbed {
             };
             match self.dedup.find_or_insert(&unit, &self.reader) {
                 Some(slot) => {
-                    let kept = &self.reader.units[slot];
+                    let kept = &self.kept[slot];
                     report_conflicts(kept, &unit, &self.reader, &mut self.diagnostics);
-                    self.more.push((slot as u32, provenance));
+                    if self.stream.is_none() {
+                        self.more.push((slot as u32, provenance));
+                    }
                 }
                 None => {
-                    self.reader.units.push(unit);
-                    self.first.push(provenance);
+                    self.kept.push(KeptUnit::of(&unit));
+                    match &mut self.stream {
+                        Some(stream) => stream.pending.push(unit),
+                        None => {
+                            self.reader.units.push(unit);
+                            self.first.push(provenance);
+                        }
+                    }
                 }
             }
         }
@@ -535,135 +678,4 @@ fn read_file(
         words,
         error_outside,
     }
-}
-
-/// The merged network as FOON text (label dialect), with `# from: FILE:LINE` comments before
-/// each unit when `provenance` is set.
-pub fn to_text(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    let mut out = Vec::new();
-    write_text(merged, db, provenance, &mut out).expect("writing to memory cannot fail");
-    String::from_utf8(out).expect("rendered from UTF-8 text")
-}
-
-/// The merged network as foon's JSON document; `sources` per unit when `provenance` is set.
-pub fn to_json(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
-    let mut out = Vec::new();
-    write_json(merged, db, provenance, &mut out).expect("writing to memory cannot fail");
-    String::from_utf8(out).expect("serde writes UTF-8")
-}
-
-/// Writes [`to_text`] to `out`.
-pub fn write_text(
-    merged: &Merged,
-    db: &SourceDb,
-    provenance: bool,
-    out: &mut dyn std::io::Write,
-) -> std::io::Result<()> {
-    out.write_all(b"//\n")?;
-    write_in_parts(merged.network.units.len(), out, |units| {
-        let network = &merged.network;
-        let mut text = String::with_capacity(units.len() * 160);
-        let mut cache = crate::output::text::StateCache::default();
-        for i in units {
-            let comments: Vec<String> = copies(merged, db, provenance, i)
-                .map(|(file, line)| format!("from: {file}:{line}"))
-                .collect();
-            let unit = &network.units[i];
-            crate::output::text::write_unit_cached(&mut text, unit, network, &comments, &mut cache);
-        }
-        text
-    })
-}
-
-/// Writes [`to_json`] to `out`: exactly what serde_json's pretty printer makes of the whole
-/// document, one unit record at a time.
-pub fn write_json(
-    merged: &Merged,
-    db: &SourceDb,
-    provenance: bool,
-    out: &mut dyn std::io::Write,
-) -> std::io::Result<()> {
-    let network = &merged.network;
-    if network.units.is_empty() {
-        let document = json::document_from_units([], network);
-        let text = serde_json::to_string_pretty(&document).expect("plain data serializes");
-        return writeln!(out, "{text}");
-    }
-    out.write_all(b"{\n  \"format\": \"foon-subgraph\",\n  \"version\": 1,\n  \"units\": [\n")?;
-    write_in_parts(network.units.len(), out, |units| {
-        let mut text = String::new();
-        for i in units {
-            let sources = copies(merged, db, provenance, i)
-                .map(|(file, line)| json::SourceRecord {
-                    file: file.to_string(),
-                    line,
-                })
-                .collect();
-            let record = json::unit_record(&network.units[i], sources, network);
-            let record = serde_json::to_string_pretty(&record).expect("plain data serializes");
-            // An element of the document's `units` list: two levels in.
-            text.push_str(if i == 0 { "    " } else { ",\n    " });
-            text.push_str(&record.replace('\n', "\n    "));
-        }
-        text
-    })?;
-    out.write_all(b"\n  ]\n}\n")
-}
-
-/// The copies of unit `i` as `(file name, line)`, or none when provenance is not wanted.
-fn copies<'a>(
-    merged: &'a Merged,
-    db: &'a SourceDb,
-    provenance: bool,
-    i: usize,
-) -> impl Iterator<Item = (&'a str, u32)> + 'a {
-    let copies = if provenance {
-        merged.sources.get(i)
-    } else {
-        &[]
-    };
-    copies
-        .iter()
-        .map(|p| (db.get(p.file).name.as_str(), p.line))
-}
-
-/// Renders `0..count` in parts of a few thousand, a batch of parts in parallel, and writes each
-/// batch while the next is rendered: a merged network can be a million units, and its output is
-/// never whole in memory (two batches at most). A failed write stops the rendering.
-fn write_in_parts(
-    count: usize,
-    out: &mut dyn std::io::Write,
-    render: impl Fn(std::ops::Range<usize>) -> String + Sync,
-) -> std::io::Result<()> {
-    use rayon::prelude::*;
-    const PART: usize = 4_096;
-    let batch = PART * 4 * rayon::current_num_threads().max(1);
-    let render = &render;
-    let render_batch = move |start: usize| -> Vec<String> {
-        let end = (start + batch).min(count);
-        (start..end)
-            .step_by(PART)
-            .collect::<Vec<usize>>()
-            .into_par_iter()
-            .map(|from| render(from..(from + PART).min(end)))
-            .collect()
-    };
-    let mut ready: Vec<String> = Vec::new();
-    let starts = (0..count).step_by(batch).map(Some).chain([None]);
-    for start in starts {
-        let (next, written) = std::thread::scope(|scope| {
-            let next = scope.spawn(move || start.map_or_else(Vec::new, render_batch));
-            let written = ready
-                .iter()
-                .try_for_each(|part| out.write_all(part.as_bytes()));
-            // A panic while rendering is a bug: passed on as it is.
-            let next = next
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (next, written)
-        });
-        written?;
-        ready = next;
-    }
-    Ok(())
 }

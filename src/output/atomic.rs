@@ -49,37 +49,75 @@ pub fn write_atomically_with(
         Err(e) if e.kind() == io::ErrorKind::NotFound => None,
         Err(e) => return Err(e),
     };
-    if let Some(metadata) = &existing {
-        let kind = metadata.file_type();
-        if kind.is_dir() {
-            return Err(refused("is a folder; give a file name"));
-        }
-        if kind.is_char_device() || kind.is_fifo() || kind.is_socket() {
+    match way(existing.as_ref(), options) {
+        Way::Refuse(why) => Err(refused(&why)),
+        Way::Direct => {
             // Written as it is: a device or pipe must not become a regular file.
             let file = OpenOptions::new().write(true).open(&target)?;
-            return write_to(file, write);
+            write_to(file, write)
         }
-        if kind.is_block_device() {
-            return Err(refused("is a block device; foon does not write to disks"));
-        }
-        if metadata.permissions().mode() & 0o222 == 0 && !options.force {
-            return Err(refused("is read-only; pass --force to replace it"));
-        }
-        if metadata.nlink() > 1 {
-            if !options.force {
-                return Err(refused(&format!(
-                    "has {} hard links and replacing it would split them; pass --force to write it in place",
-                    metadata.nlink()
-                )));
-            }
+        Way::InPlace => {
             let file = OpenOptions::new()
                 .write(true)
                 .truncate(true)
                 .open(&target)?;
-            return write_to(file, write);
+            write_to(file, write)
         }
+        Way::Replace => replace(&target, existing.as_ref(), write),
     }
-    replace(&target, existing.as_ref(), write)
+}
+
+/// Whether [`write_atomically_with`] would write `path` to a temporary file renamed over it
+/// (a regular file with one link, or a new file): then a write it abandons leaves no trace,
+/// and a caller may start writing before it knows the output will be wanted.
+pub fn replaces_atomically(path: &Path, options: WriteOptions) -> bool {
+    let Ok(target) = resolve_symlinks(path) else {
+        return false;
+    };
+    match fs::metadata(&target) {
+        Ok(metadata) => matches!(way(Some(&metadata), options), Way::Replace),
+        Err(e) => e.kind() == io::ErrorKind::NotFound,
+    }
+}
+
+/// How a target is written.
+enum Way {
+    Refuse(String),
+    /// A device or pipe, opened and written.
+    Direct,
+    /// A hard-linked file with `force`, truncated and written.
+    InPlace,
+    /// A temporary file renamed over the target.
+    Replace,
+}
+
+fn way(existing: Option<&fs::Metadata>, options: WriteOptions) -> Way {
+    let Some(metadata) = existing else {
+        return Way::Replace;
+    };
+    let kind = metadata.file_type();
+    if kind.is_dir() {
+        return Way::Refuse("is a folder; give a file name".into());
+    }
+    if kind.is_char_device() || kind.is_fifo() || kind.is_socket() {
+        return Way::Direct;
+    }
+    if kind.is_block_device() {
+        return Way::Refuse("is a block device; foon does not write to disks".into());
+    }
+    if metadata.permissions().mode() & 0o222 == 0 && !options.force {
+        return Way::Refuse("is read-only; pass --force to replace it".into());
+    }
+    if metadata.nlink() > 1 {
+        if !options.force {
+            return Way::Refuse(format!(
+                "has {} hard links and replacing it would split them; pass --force to write it in place",
+                metadata.nlink()
+            ));
+        }
+        return Way::InPlace;
+    }
+    Way::Replace
 }
 
 fn refused(why: &str) -> io::Error {

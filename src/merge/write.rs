@@ -1,0 +1,255 @@
+//! A merged network as FOON text or as foon's JSON document: written whole from a [`Merged`]
+//! (with provenance when asked), or a batch at a time as a streaming merge finds its units
+//! ([`UnitWriter`]). Both render each unit the same way, so their bytes are the same.
+
+use super::{Merged, UnitSink};
+use crate::json;
+use crate::model::{FunctionalUnit, Network};
+use crate::source::SourceDb;
+use rayon::prelude::*;
+use std::io::{self, Write};
+
+/// Units are rendered in parts of this many, on all cores.
+const PART: usize = 4_096;
+
+/// The formats a merged network is written in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NetworkFormat {
+    /// FOON text, label dialect.
+    Text,
+    /// foon's JSON subgraph document.
+    Json,
+}
+
+/// The merged network as FOON text (label dialect), with `# from: FILE:LINE` comments before
+/// each unit when `provenance` is set.
+pub fn to_text(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
+    let mut out = Vec::new();
+    write_text(merged, db, provenance, &mut out).expect("writing to memory cannot fail");
+    String::from_utf8(out).expect("rendered from UTF-8 text")
+}
+
+/// The merged network as foon's JSON document; `sources` per unit when `provenance` is set.
+pub fn to_json(merged: &Merged, db: &SourceDb, provenance: bool) -> String {
+    let mut out = Vec::new();
+    write_json(merged, db, provenance, &mut out).expect("writing to memory cannot fail");
+    String::from_utf8(out).expect("serde writes UTF-8")
+}
+
+/// Writes [`to_text`] to `out`.
+pub fn write_text(
+    merged: &Merged,
+    db: &SourceDb,
+    provenance: bool,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    out.write_all(TEXT_HEADER)?;
+    let network = &merged.network;
+    write_in_parts(network.units.len(), out, |units| {
+        render_text(
+            network,
+            units.map(|i| {
+                let comments = copies(merged, db, provenance, i)
+                    .map(|(file, line)| format!("from: {file}:{line}"))
+                    .collect();
+                (&network.units[i], comments)
+            }),
+        )
+    })
+}
+
+/// Writes [`to_json`] to `out`: exactly what serde_json's pretty printer makes of the whole
+/// document, one unit record at a time.
+pub fn write_json(
+    merged: &Merged,
+    db: &SourceDb,
+    provenance: bool,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    let network = &merged.network;
+    if network.units.is_empty() {
+        return write_empty_json(network, out);
+    }
+    out.write_all(JSON_HEADER)?;
+    write_in_parts(network.units.len(), out, |units| {
+        render_json(
+            network,
+            units.map(|i| {
+                let sources = copies(merged, db, provenance, i)
+                    .map(|(file, line)| json::SourceRecord {
+                        file: file.to_string(),
+                        line,
+                    })
+                    .collect();
+                (i, &network.units[i], sources)
+            }),
+        )
+    })?;
+    out.write_all(JSON_FOOTER)
+}
+
+/// Writes a network's units as a streaming merge hands them over, in batches, in order; the
+/// bytes are those of [`write_text`] or [`write_json`] without provenance. Nothing is written
+/// before the first unit, so a merge that is refused before it has written nothing.
+pub struct UnitWriter<'w> {
+    format: NetworkFormat,
+    out: &'w mut dyn Write,
+    /// Units written so far.
+    written: usize,
+}
+
+impl<'w> UnitWriter<'w> {
+    pub fn new(format: NetworkFormat, out: &'w mut dyn Write) -> UnitWriter<'w> {
+        UnitWriter {
+            format,
+            out,
+            written: 0,
+        }
+    }
+}
+
+impl UnitSink for UnitWriter<'_> {
+    /// Writes `units` (with objects of `network`) after the units written so far, rendered on
+    /// all cores.
+    fn write(&mut self, network: &Network, units: &[FunctionalUnit]) -> io::Result<()> {
+        if units.is_empty() {
+            return Ok(());
+        }
+        if self.written == 0 {
+            self.out.write_all(match self.format {
+                NetworkFormat::Text => TEXT_HEADER,
+                NetworkFormat::Json => JSON_HEADER,
+            })?;
+        }
+        let first = self.written;
+        let format = self.format;
+        let parts: Vec<String> = units
+            .par_chunks(PART)
+            .enumerate()
+            .map(|(k, chunk)| {
+                let units = chunk.iter();
+                match format {
+                    NetworkFormat::Text => render_text(network, units.map(|u| (u, Vec::new()))),
+                    NetworkFormat::Json => render_json(
+                        network,
+                        units
+                            .enumerate()
+                            .map(|(j, u)| (first + k * PART + j, u, Vec::new())),
+                    ),
+                }
+            })
+            .collect();
+        for part in &parts {
+            self.out.write_all(part.as_bytes())?;
+        }
+        self.written += units.len();
+        Ok(())
+    }
+
+    /// Ends the document.
+    fn finish(&mut self, network: &Network) -> io::Result<()> {
+        match (self.format, self.written) {
+            (NetworkFormat::Text, 0) => self.out.write_all(TEXT_HEADER),
+            (NetworkFormat::Text, _) => Ok(()),
+            (NetworkFormat::Json, 0) => write_empty_json(network, self.out),
+            (NetworkFormat::Json, _) => self.out.write_all(JSON_FOOTER),
+        }
+    }
+}
+
+const TEXT_HEADER: &[u8] = b"//\n";
+const JSON_HEADER: &[u8] =
+    b"{\n  \"format\": \"foon-subgraph\",\n  \"version\": 1,\n  \"units\": [\n";
+const JSON_FOOTER: &[u8] = b"\n  ]\n}\n";
+
+fn write_empty_json(network: &Network, out: &mut dyn Write) -> io::Result<()> {
+    let document = json::document_from_units([], network);
+    let text = serde_json::to_string_pretty(&document).expect("plain data serializes");
+    writeln!(out, "{text}")
+}
+
+/// Units as FOON text, each after its comment lines.
+fn render_text<'a>(
+    network: &Network,
+    units: impl Iterator<Item = (&'a FunctionalUnit, Vec<String>)>,
+) -> String {
+    let (size, _) = units.size_hint();
+    let mut text = String::with_capacity(size * 160);
+    let mut cache = crate::output::text::StateCache::default();
+    for (unit, comments) in units {
+        crate::output::text::write_unit_cached(&mut text, unit, network, &comments, &mut cache);
+    }
+    text
+}
+
+/// Units as elements of the document's `units` list (two levels in), each given with its index
+/// in the list and its sources.
+fn render_json<'a>(
+    network: &Network,
+    units: impl Iterator<Item = (usize, &'a FunctionalUnit, Vec<json::SourceRecord>)>,
+) -> String {
+    let mut text = String::new();
+    for (i, unit, sources) in units {
+        let record = json::unit_record(unit, sources, network);
+        let record = serde_json::to_string_pretty(&record).expect("plain data serializes");
+        text.push_str(if i == 0 { "    " } else { ",\n    " });
+        text.push_str(&record.replace('\n', "\n    "));
+    }
+    text
+}
+
+/// The copies of unit `i` as `(file name, line)`, or none when provenance is not wanted.
+fn copies<'a>(
+    merged: &'a Merged,
+    db: &'a SourceDb,
+    provenance: bool,
+    i: usize,
+) -> impl Iterator<Item = (&'a str, u32)> + 'a {
+    let copies = if provenance {
+        merged.sources.get(i)
+    } else {
+        &[]
+    };
+    copies
+        .iter()
+        .map(|p| (db.get(p.file).name.as_str(), p.line))
+}
+
+/// Renders `0..count` in parts of a few thousand, a batch of parts in parallel, and writes each
+/// batch while the next is rendered: a merged network can be a million units, and its output is
+/// never whole in memory (two batches at most). A failed write stops the rendering.
+fn write_in_parts(
+    count: usize,
+    out: &mut dyn Write,
+    render: impl Fn(std::ops::Range<usize>) -> String + Sync,
+) -> io::Result<()> {
+    let batch = PART * 4 * rayon::current_num_threads().max(1);
+    let render = &render;
+    let render_batch = move |start: usize| -> Vec<String> {
+        let end = (start + batch).min(count);
+        (start..end)
+            .step_by(PART)
+            .collect::<Vec<usize>>()
+            .into_par_iter()
+            .map(|from| render(from..(from + PART).min(end)))
+            .collect()
+    };
+    let mut ready: Vec<String> = Vec::new();
+    let starts = (0..count).step_by(batch).map(Some).chain([None]);
+    for start in starts {
+        let (next, written) = std::thread::scope(|scope| {
+            let next = scope.spawn(move || start.map_or_else(Vec::new, render_batch));
+            let written = ready
+                .iter()
+                .try_for_each(|part| out.write_all(part.as_bytes()));
+            // A panic while rendering is a bug: passed on as it is.
+            let next = next
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (next, written)
+        });
+        written?;
+        ready = next;
+    }
+    Ok(())
+}
