@@ -15,7 +15,8 @@
 //! 289 MB), each object label of copy k, in `O` lines and in `[..]` and `{..}` values, followed
 //! by ` c{k}`, so the vocabulary grows with the network as real data's does.
 //! Each command runs three times (`BIG_NETWORK_RUNS=N` for another count); the figures are
-//! the fastest run and its peak memory, and the ratios to the floor of wall and of CPU time.
+//! the fastest run and its peak memory (in MiB: the kernel counts it in KiB), and the ratios to
+//! the floor of wall and of CPU time.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -373,7 +374,7 @@ impl Run {
             format!("{:.1}x / {:.1}x", self.ratio(f), self.cpu_ratio(f))
         });
         format!(
-            "| {what} | {:.2} s | {:.2} s | {:.0} MB | {ratio} | (exit {})",
+            "| {what} | {:.2} s | {:.2} s | {:.0} MiB | {ratio} | (exit {})",
             self.time.as_secs_f64(),
             self.cpu.as_secs_f64(),
             self.peak_kb as f64 / 1024.0,

@@ -4,10 +4,7 @@
 
 mod common;
 
-use foon::merge::{
-    Level, MergeOptions, MergeStopped, NetworkFormat, UnitSink, UnitWriter, merge, merge_streaming,
-};
-use foon::model::{FunctionalUnit, Network};
+use foon::merge::{Level, MergeOptions, MergeStopped, NetworkFormat, merge, merge_streaming};
 use foon::{Source, SourceDb};
 use std::path::PathBuf;
 
@@ -37,8 +34,7 @@ fn streamed(
     format: NetworkFormat,
 ) -> (Vec<u8>, foon::merge::Merged) {
     let mut out = Vec::new();
-    let mut writer = UnitWriter::new(format, &mut out);
-    let merged = merge_streaming(db, options, &mut |_| {}, &mut writer).expect("merges");
+    let merged = merge_streaming(db, options, &mut |_| {}, format, &mut out).expect("merges");
     (out, merged)
 }
 
@@ -106,26 +102,25 @@ fn an_empty_network_streamed_is_the_empty_document() {
     }
 }
 
-/// Counts what it is given; fails its `fail_at`-th batch.
+/// Counts the bytes written; fails once it holds `fail_after` bytes.
 struct Counting {
-    units: usize,
-    batches: usize,
-    fail_at: Option<usize>,
-    finished: bool,
+    bytes: usize,
+    fail_after: Option<usize>,
 }
 
-impl UnitSink for Counting {
-    fn write(&mut self, _: &Network, units: &[FunctionalUnit]) -> std::io::Result<()> {
-        self.batches += 1;
-        if Some(self.batches) == self.fail_at {
+impl std::io::Write for Counting {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if self
+            .fail_after
+            .is_some_and(|limit| self.bytes + buf.len() > limit)
+        {
             return Err(std::io::Error::other("disk full"));
         }
-        self.units += units.len();
-        Ok(())
+        self.bytes += buf.len();
+        Ok(buf.len())
     }
 
-    fn finish(&mut self, _: &Network) -> std::io::Result<()> {
-        self.finished = true;
+    fn flush(&mut self) -> std::io::Result<()> {
         Ok(())
     }
 }
@@ -134,23 +129,30 @@ impl UnitSink for Counting {
 fn a_merge_refused_late_has_written_units_it_then_disowns() {
     let mut db = SourceDb::new();
     let mut text = foon::synthetic::generate(60_000, 5);
-    text.push_str("O\tonion\t1\nS\twhole\nM\tchop\n//\n");
+    text.push_str("O\terror quince\t1\nS\twhole\nM\tchop\n//\n");
     db.add(Source::new("late-error.txt", text));
-    let mut sink = Counting {
-        units: 0,
-        batches: 0,
-        fail_at: None,
-        finished: false,
-    };
-    match merge_streaming(&db, &Default::default(), &mut |_| {}, &mut sink) {
+    let mut out = Vec::new();
+    let result = merge_streaming(
+        &db,
+        &Default::default(),
+        &mut |_| {},
+        NetworkFormat::Text,
+        &mut out,
+    );
+    match result {
         Err(MergeStopped::Refused(refused)) => {
             assert!(refused.diagnostics.iter().any(|d| d.code() == "F205"));
         }
         other => panic!("not refused: {other:?}"),
     }
     // So the refusal really comes after writing began: the caller must throw the output away.
-    assert!(sink.units >= 16_384, "{} units written", sink.units);
-    assert!(!sink.finished, "a refused merge is never finished");
+    let text = String::from_utf8(out).unwrap();
+    let units = text.matches("\n//\n").count();
+    assert!(units > 10_000, "{units} units written");
+    assert!(
+        !text.contains("error quince"),
+        "the unit with the error is not written"
+    );
 }
 
 #[test]
@@ -162,22 +164,25 @@ fn a_failed_write_stops_the_reading() {
             foon::synthetic::generate(100, i),
         ));
     }
-    let mut sink = Counting {
-        units: 0,
-        batches: 0,
-        fail_at: Some(1),
-        finished: false,
+    let mut out = Counting {
+        bytes: 0,
+        fail_after: Some(100_000),
     };
     let mut read = 0;
-    let result = merge_streaming(&db, &Default::default(), &mut |n| read = n, &mut sink);
+    let result = merge_streaming(
+        &db,
+        &Default::default(),
+        &mut |n| read = n,
+        NetworkFormat::Text,
+        &mut out,
+    );
     match result {
         Err(MergeStopped::Write(e)) => assert_eq!(e.to_string(), "disk full"),
         other => panic!("not stopped by the write: {other:?}"),
     }
-    assert!(!sink.finished);
-    // The first batch is full after about 170 files; a batch of files more was being read.
+    // 100 kB are about five files' units; the batches of files being read then are read too.
     assert!(
-        read < 400,
+        read < 100,
         "{read} of 2,000 files read after the output failed"
     );
 }
@@ -189,7 +194,7 @@ fn the_binary_keeps_the_old_output_of_a_refused_streamed_merge() {
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("late-error.txt");
     let mut text = foon::synthetic::generate(60_000, 5);
-    text.push_str("O\tonion\t1\nS\twhole\nM\tchop\n//\n");
+    text.push_str("O\terror quince\t1\nS\twhole\nM\tchop\n//\n");
     std::fs::write(&input, text).unwrap();
     let out = dir.path().join("net.txt");
     std::fs::write(&out, "previous network\n").unwrap();
@@ -245,7 +250,7 @@ fn a_refused_merge_into_a_hard_linked_output_leaves_it_whole() {
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("late-error.txt");
     let mut text = foon::synthetic::generate(60_000, 5);
-    text.push_str("O\tonion\t1\nS\twhole\nM\tchop\n//\n");
+    text.push_str("O\terror quince\t1\nS\twhole\nM\tchop\n//\n");
     std::fs::write(&input, text).unwrap();
     let out = dir.path().join("net.txt");
     std::fs::write(&out, "previous network\n").unwrap();

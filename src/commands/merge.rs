@@ -1,9 +1,7 @@
 //! `foon merge`: subgraphs into one network, without duplicate units.
 
 use super::{CommandResult, Console, Dialect, Status};
-use crate::merge::{
-    Level, MergeOptions, MergeRefused, MergeStopped, Merged, NetworkFormat, UnitWriter,
-};
+use crate::merge::{Level, MergeOptions, MergeRefused, MergeStopped, Merged, NetworkFormat};
 use crate::output::atomic::{self, WriteOptions};
 use crate::output::human;
 use crate::output::plural::count;
@@ -266,12 +264,12 @@ fn merge_streamed(
     };
     let mut outcome = None;
     let written = super::emit_with(console, args.output.as_deref(), write_options, |out| {
-        let mut writer = UnitWriter::new(format, out);
         let result = crate::merge::merge_streaming(
             db,
             options,
             &mut |n| bar.set_position(n as u64),
-            &mut writer,
+            format,
+            out,
         );
         bar.finish_and_clear();
         match result {

@@ -7,7 +7,6 @@
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::json;
 use crate::lint::{self, LintOptions, vocabulary::Vocabulary};
-use crate::model::FunctionalUnit;
 use crate::model::Network;
 use crate::source::{FileId, SourceDb};
 use conflicts::{KeptUnit, report_conflicts};
@@ -19,7 +18,7 @@ mod dedup;
 mod write;
 
 pub use conflicts::{F951, F952};
-pub use write::{NetworkFormat, UnitWriter, to_json, to_text, write_json, write_text};
+pub use write::{NetworkFormat, to_json, to_text, write_json, write_text};
 
 /// Whether merge shows `d` in full whatever its severity: the findings about the merged
 /// network itself (ids across files, copies that differ, label variants). Other warnings are
@@ -210,7 +209,7 @@ pub fn merge_while<R>(
     let (mut merged, vocabulary) = match absorb_all(db, options, progress, None) {
         Ok(absorbed) => absorbed,
         Err(MergeStopped::Refused(refused)) => return Err(refused),
-        Err(MergeStopped::Write(_)) => unreachable!("a merge without a sink writes nothing"),
+        Err(MergeStopped::Write(_)) => unreachable!("a merge that keeps its units writes nothing"),
     };
     let (variants, result) = std::thread::scope(|scope| {
         let check = scope.spawn(move || {
@@ -229,47 +228,43 @@ pub fn merge_while<R>(
     Ok((merged, result))
 }
 
-/// Receives the distinct units of a streaming merge ([`merge_streaming`]), in order, a batch
-/// at a time, with the network that holds their objects; [`UnitWriter`] writes them.
-pub trait UnitSink {
-    fn write(&mut self, network: &Network, units: &[FunctionalUnit]) -> std::io::Result<()>;
-    /// Called once after the last batch, unless the merge was refused or read no subgraph.
-    fn finish(&mut self, network: &Network) -> std::io::Result<()>;
-}
-
 /// Why a streaming merge stopped.
 #[derive(Debug)]
 pub enum MergeStopped {
-    /// As [`merge`] refuses: whatever the sink was given must be thrown away.
+    /// As [`merge`] refuses: whatever was written must be thrown away.
     Refused(MergeRefused),
-    /// The sink failed; nothing after the failed batch was read.
+    /// The output failed; no part after the one being merged then was merged.
     Write(std::io::Error),
 }
 
-/// Distinct units handed to the sink at a time: a few parts' worth, so that rendering them
-/// keeps all cores busy (a part of a large file holds about 3,500 units).
-const STREAM_BATCH: usize = 16_384;
-
-/// [`merge_with_progress`] that hands each distinct unit to `sink` as soon as it is known to be
-/// new, instead of keeping it: a million-unit merge then holds its objects and a 24-byte
-/// summary of each unit, not the units. Copies of a unit need nothing of the kept unit but
-/// that summary. There is no provenance: a unit is written before its later copies are read.
+/// [`merge_with_progress`] that writes each distinct unit to `out`, as `format` says, as soon
+/// as it is known to be new, instead of keeping it: a million-unit merge then holds its objects
+/// and a 24-byte summary of each unit, not the units. A unit's text is rendered from the part
+/// it was read in, on the reading threads, so writing it costs the merging thread one copy.
+/// Copies of a unit need nothing of the kept unit but that summary. There is no provenance: a
+/// unit is written before its later copies are read. The bytes are those of [`write_text`] or
+/// [`write_json`] without provenance; nothing is written before the first unit, and nothing
+/// at all for input without a subgraph.
 ///
-/// The returned [`Merged`] has an empty network and no sources: its units went to the sink,
-/// and its objects are freed as soon as the sink has finished, before the label-variant
-/// check, the last and largest step, runs. Everything else is as [`merge`] returns it.
+/// The returned [`Merged`] has an empty network and no sources: its units were written, and
+/// its objects are freed as soon as the document is complete, before the label-variant check,
+/// the last and largest step, runs. Everything else is as [`merge`] returns it.
 ///
-/// A refused merge may have handed units to the sink already; the caller discards them (an
-/// output replaced atomically is simply not renamed into place).
+/// A refused merge may have written units already; the caller discards them (an output
+/// replaced atomically is simply not renamed into place).
 pub fn merge_streaming(
     db: &SourceDb,
     options: &MergeOptions,
     progress: &mut dyn FnMut(usize),
-    sink: &mut dyn UnitSink,
+    format: NetworkFormat,
+    out: &mut dyn std::io::Write,
 ) -> Result<Merged, MergeStopped> {
-    let (mut merged, vocabulary) = absorb_all(db, options, progress, Some(&mut *sink))?;
+    let mut stream = write::Stream::new(format, out);
+    let (mut merged, vocabulary) = absorb_all(db, options, progress, Some(&mut stream))?;
     if merged.stats.files > 0 {
-        sink.finish(&merged.network).map_err(MergeStopped::Write)?;
+        stream
+            .finish(&merged.network)
+            .map_err(MergeStopped::Write)?;
     }
     drop(std::mem::take(&mut merged.network));
     let mut variants = Vec::new();
@@ -294,7 +289,7 @@ fn absorb_all(
     db: &SourceDb,
     options: &MergeOptions,
     progress: &mut dyn FnMut(usize),
-    sink: Option<&mut dyn UnitSink>,
+    stream: Option<&mut write::Stream<'_>>,
 ) -> Result<(Merged, Vocabulary), MergeStopped> {
     // Files, and the parts of large files, are read, linted and lowered in parallel, each into a
     // network of its own; they are then absorbed into one network in order, so the result does
@@ -319,12 +314,12 @@ fn absorb_all(
             last: i + 1 == count,
         }));
     }
-    let streaming = sink.is_some();
-    let mut state = Absorbed::new(options.level, sink);
+    let render = stream.as_ref().map(|s| s.format());
+    let mut state = Absorbed::new(options.level, stream);
     // A unit takes a dozen lines or more: room for all, so the list of a large merge is not
     // copied as it grows (untouched room costs no memory).
     let lines: usize = db.iter().map(|(_, s)| s.line_count()).sum();
-    if !streaming {
+    if render.is_none() {
         state.reader.units.reserve(lines / 12);
         state.first.reserve(lines / 12);
     }
@@ -338,6 +333,7 @@ fn absorb_all(
                 db.get(piece.file),
                 &lint_options,
                 options.skip_vocabulary,
+                render,
             )
         },
         |(file, last, file_read)| {
@@ -347,10 +343,13 @@ fn absorb_all(
                 absorbed += 1;
                 progress(absorbed);
             }
-            state.write_pending(STREAM_BATCH)
+            if state.stream.as_ref().is_some_and(|s| s.failed()) {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
         },
     );
-    let _ = state.write_pending(0);
     let Absorbed {
         reader,
         first,
@@ -367,7 +366,7 @@ fn absorb_all(
         dedup,
         file_checks,
     } = state;
-    if let Some(error) = stream.and_then(|s| s.failed) {
+    if let Some(error) = stream.and_then(|s| s.take_error()) {
         return Err(MergeStopped::Write(error));
     }
     // Not needed any more: freed before the output is written.
@@ -397,21 +396,14 @@ fn absorb_all(
     Ok((merged, vocabulary))
 }
 
-/// Where a streaming merge's new units wait to be written.
-struct Stream<'s> {
-    sink: &'s mut dyn UnitSink,
-    pending: Vec<FunctionalUnit>,
-    failed: Option<std::io::Error>,
-}
-
 /// What merge has gathered from the files absorbed so far.
-struct Absorbed<'s> {
+struct Absorbed<'s, 'w> {
     /// The distinct units so far, in first-seen order (none when they are streamed).
     reader: Network,
     /// A summary of each distinct unit, for the copies that come later.
     kept: Vec<KeptUnit>,
-    /// Where new units go instead of `reader`, when they are streamed.
-    stream: Option<Stream<'s>>,
+    /// Where new units are written instead of kept in `reader`, when they are streamed.
+    stream: Option<&'s mut write::Stream<'w>>,
     /// For each unit of `reader`, where its first copy was read.
     first: Vec<Provenance>,
     /// The later copies of kept units: `(unit, where)`, in the order they were read.
@@ -428,17 +420,12 @@ struct Absorbed<'s> {
     skipped: Vec<FileId>,
 }
 
-impl<'s> Absorbed<'s> {
-    fn new(level: Level, sink: Option<&'s mut dyn UnitSink>) -> Absorbed<'s> {
+impl<'s, 'w> Absorbed<'s, 'w> {
+    fn new(level: Level, stream: Option<&'s mut write::Stream<'w>>) -> Absorbed<'s, 'w> {
         Absorbed {
             reader: Network::default(),
             kept: Vec::new(),
-            stream: sink.map(|sink| Stream {
-                sink,
-                // Room for a batch and the piece that fills it: never reallocated.
-                pending: Vec::with_capacity(STREAM_BATCH + STREAM_BATCH / 2),
-                failed: None,
-            }),
+            stream,
             first: Vec::new(),
             more: Vec::new(),
             dedup: Deduplicator::new(level),
@@ -450,34 +437,6 @@ impl<'s> Absorbed<'s> {
             dropped: Vec::new(),
             refused: false,
             skipped: Vec::new(),
-        }
-    }
-
-    /// Hands the units waiting to be streamed to the sink once there are `at_least` of them;
-    /// breaks when the sink fails. A refused merge writes nothing more.
-    fn write_pending(&mut self, at_least: usize) -> ControlFlow<()> {
-        let Some(stream) = &mut self.stream else {
-            return ControlFlow::Continue(());
-        };
-        if stream.failed.is_some() {
-            return ControlFlow::Break(());
-        }
-        if self.refused {
-            stream.pending = Vec::new();
-            return ControlFlow::Continue(());
-        }
-        if stream.pending.is_empty() || stream.pending.len() < at_least {
-            return ControlFlow::Continue(());
-        }
-        match stream.sink.write(&self.reader, &stream.pending) {
-            Ok(()) => {
-                stream.pending.clear();
-                ControlFlow::Continue(())
-            }
-            Err(error) => {
-                stream.failed = Some(error);
-                ControlFlow::Break(())
-            }
         }
     }
 
@@ -497,6 +456,7 @@ impl<'s> Absorbed<'s> {
             }
             FileRead::Units {
                 network,
+                rendered,
                 units,
                 mut part,
                 id_uses,
@@ -519,7 +479,7 @@ impl<'s> Absorbed<'s> {
                 }
                 // A refused merge writes nothing: only its diagnostics are still gathered.
                 if !self.refused {
-                    self.deduplicate(file, network, &wanted);
+                    self.deduplicate(file, network, rendered.as_ref(), &wanted);
                 }
                 self.file_checks.add(file, &mut part, &mut self.diagnostics);
                 self.id_uses.extend(id_uses);
@@ -529,9 +489,18 @@ impl<'s> Absorbed<'s> {
     }
 
     /// Keeps the first copy of each unit, in order; later copies add to its provenance.
-    fn deduplicate(&mut self, file: FileId, network: Network, wanted: &[bool]) {
+    /// When the units are streamed, `rendered` is their text, read from the part, and a new
+    /// unit's text is written instead of the unit kept.
+    fn deduplicate(
+        &mut self,
+        file: FileId,
+        network: Network,
+        rendered: Option<&write::Rendered>,
+        wanted: &[bool],
+    ) {
         let arrived = self.reader.absorb_objects(network);
-        for (unit, _) in arrived.into_iter().zip(wanted).filter(|(_, w)| **w) {
+        let arrived = arrived.into_iter().enumerate().zip(wanted);
+        for ((index, unit), _) in arrived.filter(|(_, w)| **w) {
             self.units_read += 1;
             let provenance = Provenance {
                 file,
@@ -547,9 +516,9 @@ impl<'s> Absorbed<'s> {
                 }
                 None => {
                     self.kept.push(KeptUnit::of(&unit));
-                    match &mut self.stream {
-                        Some(stream) => stream.pending.push(unit),
-                        None => {
+                    match (&mut self.stream, rendered) {
+                        (Some(stream), Some(rendered)) => stream.unit(rendered.unit(index)),
+                        _ => {
                             self.reader.units.push(unit);
                             self.first.push(provenance);
                         }
@@ -576,6 +545,8 @@ enum FileRead {
     Refused(Box<Diagnostic>),
     Units {
         network: Network,
+        /// The text of the network's units, when they are streamed.
+        rendered: Option<write::Rendered>,
         units: Vec<UnitRead>,
         /// The part's diagnostics and what the file-wide rules need of it.
         part: lint::CheckedPart,
@@ -601,8 +572,18 @@ fn read_piece(
     source: &crate::source::Source,
     options: &LintOptions,
     skip_vocabulary: bool,
+    render: Option<NetworkFormat>,
 ) -> (FileId, bool, FileRead) {
-    let read = read_file(piece.file, source, &piece.part, options, skip_vocabulary);
+    let mut read = read_file(piece.file, source, &piece.part, options, skip_vocabulary);
+    if let (
+        Some(format),
+        FileRead::Units {
+            network, rendered, ..
+        },
+    ) = (render, &mut read)
+    {
+        *rendered = Some(write::Rendered::of(format, network));
+    }
     (piece.file, piece.last, read)
 }
 
@@ -672,6 +653,7 @@ fn read_file(
     linted.units = Vec::new();
     FileRead::Units {
         network,
+        rendered: None,
         units,
         part: linted,
         id_uses,

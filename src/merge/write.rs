@@ -1,8 +1,9 @@
 //! A merged network as FOON text or as foon's JSON document: written whole from a [`Merged`]
-//! (with provenance when asked), or a batch at a time as a streaming merge finds its units
-//! ([`UnitWriter`]). Both render each unit the same way, so their bytes are the same.
+//! (with provenance when asked), or a unit at a time as a streaming merge finds its units
+//! ([`Stream`], from the text [`Rendered`] while the part was read). Both render each unit the
+//! same way, so their bytes are the same.
 
-use super::{Merged, UnitSink};
+use super::Merged;
 use crate::json;
 use crate::model::{FunctionalUnit, Network};
 use crate::source::SourceDb;
@@ -88,66 +89,111 @@ pub fn write_json(
     out.write_all(JSON_FOOTER)
 }
 
-/// Writes a network's units as a streaming merge hands them over, in batches, in order; the
-/// bytes are those of [`write_text`] or [`write_json`] without provenance. Nothing is written
-/// before the first unit, so a merge that is refused before it has written nothing.
-pub struct UnitWriter<'w> {
+/// The text of each unit of one part's network, rendered on the thread that read the part:
+/// the streaming merge writes the new ones and drops the rest. A unit's text depends only on
+/// its labels and states (states in alphabetical order), so it is the same from the part's
+/// network as from the merged one.
+pub(super) struct Rendered {
+    text: String,
+    /// Where each unit's text ends in `text`.
+    ends: Vec<usize>,
+}
+
+impl Rendered {
+    /// The units of `network` as text, or as JSON records (without the separator before them,
+    /// which depends on their place in the whole document).
+    pub(super) fn of(format: NetworkFormat, network: &Network) -> Rendered {
+        let mut text = String::with_capacity(network.units.len() * 160);
+        let mut ends = Vec::with_capacity(network.units.len());
+        let mut cache = crate::output::text::StateCache::default();
+        for unit in &network.units {
+            match format {
+                NetworkFormat::Text => crate::output::text::write_unit_cached(
+                    &mut text,
+                    unit,
+                    network,
+                    &[],
+                    &mut cache,
+                ),
+                NetworkFormat::Json => {
+                    let record = json::unit_record(unit, Vec::new(), network);
+                    let record =
+                        serde_json::to_string_pretty(&record).expect("plain data serializes");
+                    text.push_str(&record.replace('\n', "\n    "));
+                }
+            }
+            ends.push(text.len());
+        }
+        Rendered { text, ends }
+    }
+
+    /// The text of unit `index` of the part.
+    pub(super) fn unit(&self, index: usize) -> &str {
+        let start = index.checked_sub(1).map_or(0, |i| self.ends[i]);
+        &self.text[start..self.ends[index]]
+    }
+}
+
+/// A streaming merge's output: the document's head before the first unit, each unit's text as
+/// it is found new, the end. The first failed write is kept, and nothing is written after it.
+pub(super) struct Stream<'w> {
     format: NetworkFormat,
     out: &'w mut dyn Write,
     /// Units written so far.
     written: usize,
+    failed: Option<io::Error>,
 }
 
-impl<'w> UnitWriter<'w> {
-    pub fn new(format: NetworkFormat, out: &'w mut dyn Write) -> UnitWriter<'w> {
-        UnitWriter {
+impl<'w> Stream<'w> {
+    pub(super) fn new(format: NetworkFormat, out: &'w mut dyn Write) -> Stream<'w> {
+        Stream {
             format,
             out,
             written: 0,
+            failed: None,
         }
     }
-}
 
-impl UnitSink for UnitWriter<'_> {
-    /// Writes `units` (with objects of `network`) after the units written so far, rendered on
-    /// all cores.
-    fn write(&mut self, network: &Network, units: &[FunctionalUnit]) -> io::Result<()> {
-        if units.is_empty() {
-            return Ok(());
-        }
-        if self.written == 0 {
-            self.out.write_all(match self.format {
-                NetworkFormat::Text => TEXT_HEADER,
-                NetworkFormat::Json => JSON_HEADER,
-            })?;
-        }
-        let first = self.written;
-        let format = self.format;
-        let parts: Vec<String> = units
-            .par_chunks(PART)
-            .enumerate()
-            .map(|(k, chunk)| {
-                let units = chunk.iter();
-                match format {
-                    NetworkFormat::Text => render_text(network, units.map(|u| (u, Vec::new()))),
-                    NetworkFormat::Json => render_json(
-                        network,
-                        units
-                            .enumerate()
-                            .map(|(j, u)| (first + k * PART + j, u, Vec::new())),
-                    ),
-                }
-            })
-            .collect();
-        for part in &parts {
-            self.out.write_all(part.as_bytes())?;
-        }
-        self.written += units.len();
-        Ok(())
+    pub(super) fn format(&self) -> NetworkFormat {
+        self.format
     }
 
-    /// Ends the document.
-    fn finish(&mut self, network: &Network) -> io::Result<()> {
+    /// Writes the next unit's text (from [`Rendered::unit`]).
+    pub(super) fn unit(&mut self, text: &str) {
+        if self.failed.is_some() {
+            return;
+        }
+        let head: &[u8] = match (self.format, self.written) {
+            (NetworkFormat::Text, 0) => TEXT_HEADER,
+            (NetworkFormat::Text, _) => b"",
+            (NetworkFormat::Json, 0) => {
+                b"{\n  \"format\": \"foon-subgraph\",\n  \"version\": 1,\n  \"units\": [\n    "
+            }
+            (NetworkFormat::Json, _) => b",\n    ",
+        };
+        let written = self
+            .out
+            .write_all(head)
+            .and_then(|()| self.out.write_all(text.as_bytes()));
+        self.written += 1;
+        if let Err(error) = written {
+            self.failed = Some(error);
+        }
+    }
+
+    pub(super) fn failed(&self) -> bool {
+        self.failed.is_some()
+    }
+
+    pub(super) fn take_error(&mut self) -> Option<io::Error> {
+        self.failed.take()
+    }
+
+    /// Ends the document; an empty network is the whole empty document.
+    pub(super) fn finish(&mut self, network: &Network) -> io::Result<()> {
+        if let Some(error) = self.failed.take() {
+            return Err(error);
+        }
         match (self.format, self.written) {
             (NetworkFormat::Text, 0) => self.out.write_all(TEXT_HEADER),
             (NetworkFormat::Text, _) => Ok(()),
