@@ -94,7 +94,7 @@ pub fn write_json(
 /// its labels and states (states in alphabetical order), so it is the same from the part's
 /// network as from the merged one.
 pub(super) struct Rendered {
-    text: String,
+    text: Vec<u8>,
     /// Where each unit's text ends in `text`.
     ends: Vec<usize>,
 }
@@ -103,32 +103,38 @@ impl Rendered {
     /// The units of `network` as text, or as JSON records (without the separator before them,
     /// which depends on their place in the whole document).
     pub(super) fn of(format: NetworkFormat, network: &Network) -> Rendered {
-        let mut text = String::with_capacity(network.units.len() * 160);
+        let mut text = String::new();
+        let (mut records, mut scratch) = (Vec::new(), Vec::new());
         let mut ends = Vec::with_capacity(network.units.len());
         let mut cache = crate::output::text::StateCache::default();
         for unit in &network.units {
             match format {
-                NetworkFormat::Text => crate::output::text::write_unit_cached(
-                    &mut text,
-                    unit,
-                    network,
-                    &[],
-                    &mut cache,
-                ),
+                NetworkFormat::Text => {
+                    crate::output::text::write_unit_cached(
+                        &mut text,
+                        unit,
+                        network,
+                        &[],
+                        &mut cache,
+                    );
+                    ends.push(text.len());
+                }
                 NetworkFormat::Json => {
                     let record = json::unit_record(unit, Vec::new(), network);
-                    let record =
-                        serde_json::to_string_pretty(&record).expect("plain data serializes");
-                    text.push_str(&record.replace('\n', "\n    "));
+                    push_record(&mut records, &mut scratch, &record);
+                    ends.push(records.len());
                 }
             }
-            ends.push(text.len());
         }
+        let text = match format {
+            NetworkFormat::Text => text.into_bytes(),
+            NetworkFormat::Json => records,
+        };
         Rendered { text, ends }
     }
 
     /// The text of unit `index` of the part.
-    pub(super) fn unit(&self, index: usize) -> &str {
+    pub(super) fn unit(&self, index: usize) -> &[u8] {
         let start = index.checked_sub(1).map_or(0, |i| self.ends[i]);
         &self.text[start..self.ends[index]]
     }
@@ -159,7 +165,7 @@ impl<'w> Stream<'w> {
     }
 
     /// Writes the next unit's text (from [`Rendered::unit`]).
-    pub(super) fn unit(&mut self, text: &str) {
+    pub(super) fn unit(&mut self, text: &[u8]) {
         if self.failed.is_some() {
             return;
         }
@@ -174,7 +180,7 @@ impl<'w> Stream<'w> {
         let written = self
             .out
             .write_all(head)
-            .and_then(|()| self.out.write_all(text.as_bytes()));
+            .and_then(|()| self.out.write_all(text));
         self.written += 1;
         if let Err(error) = written {
             self.failed = Some(error);
@@ -234,14 +240,29 @@ fn render_json<'a>(
     network: &Network,
     units: impl Iterator<Item = (usize, &'a FunctionalUnit, Vec<json::SourceRecord>)>,
 ) -> String {
-    let mut text = String::new();
+    let (mut text, mut scratch) = (Vec::new(), Vec::new());
     for (i, unit, sources) in units {
+        text.extend_from_slice(if i == 0 { b"    " } else { b",\n    " });
         let record = json::unit_record(unit, sources, network);
-        let record = serde_json::to_string_pretty(&record).expect("plain data serializes");
-        text.push_str(if i == 0 { "    " } else { ",\n    " });
-        text.push_str(&record.replace('\n', "\n    "));
+        push_record(&mut text, &mut scratch, &record);
     }
-    text
+    String::from_utf8(text).expect("serde writes UTF-8")
+}
+
+/// Appends `record` as serde_json's pretty printer writes it, with four more spaces after each
+/// line break: an element of the document's `units` list, two levels in. The printer breaks
+/// lines only between values (a line break in a label is written escaped, `\n`). `scratch` is
+/// a buffer kept across calls.
+fn push_record(out: &mut Vec<u8>, scratch: &mut Vec<u8>, record: &json::UnitRecord) {
+    scratch.clear();
+    serde_json::to_writer_pretty(&mut *scratch, record).expect("plain data serializes");
+    let mut from = 0;
+    for at in memchr::memchr_iter(b'\n', scratch) {
+        out.extend_from_slice(&scratch[from..=at]);
+        out.extend_from_slice(b"    ");
+        from = at + 1;
+    }
+    out.extend_from_slice(&scratch[from..]);
 }
 
 /// The copies of unit `i` as `(file name, line)`, or none when provenance is not wanted.
