@@ -103,8 +103,12 @@ impl Rendered {
     /// The units of `network` as text, or as JSON records (without the separator before them,
     /// which depends on their place in the whole document).
     pub(super) fn of(format: NetworkFormat, network: &Network) -> Rendered {
-        let mut text = String::new();
-        let (mut records, mut scratch) = (Vec::new(), Vec::new());
+        // About 160 bytes a unit as text and 1,200 as a JSON record: few regrowths.
+        let units = network.units.len();
+        let (mut text, mut records, mut scratch) = match format {
+            NetworkFormat::Text => (String::with_capacity(units * 160), Vec::new(), Vec::new()),
+            NetworkFormat::Json => (String::new(), Vec::with_capacity(units * 1_200), Vec::new()),
+        };
         let mut ends = Vec::with_capacity(network.units.len());
         let mut cache = crate::output::text::StateCache::default();
         for unit in &network.units {
