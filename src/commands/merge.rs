@@ -139,7 +139,10 @@ pub fn run(args: &MergeArgs, console: &mut Console) -> CommandResult {
             // The network scrolls past on the same terminal.
             bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
         }
-        match merge_streamed(args, &db, &options, &bar, console, write_options)? {
+        let result = merge_streamed(args, &db, &options, &bar, console, write_options);
+        // Also when the output could not even be opened.
+        bar.finish_and_clear();
+        match result? {
             Ok(merged) => merged,
             Err(refused) => return report_refused(console, &db, &refused),
         }

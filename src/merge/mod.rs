@@ -2,7 +2,8 @@
 //!
 //! Files are read in parallel, each into a network of its own, and absorbed in path order into
 //! one network; each unit is deduplicated as it arrives (see [`dedup`]), so the merge is linear
-//! in the input and the result does not depend on threads.
+//! in the input and the result does not depend on threads. A streaming merge
+//! ([`merge_streaming`]) writes each new unit as it is found instead of keeping it.
 
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::json;
