@@ -99,6 +99,25 @@ pub fn read_shape(
     network: &mut Network,
 ) -> Result<(Shape, JsonContent), Diagnostic> {
     let (text, _) = without_bom(&source.text);
+    // A document that opens as an object is most likely foon's own subgraph, and a merged
+    // network in it can be a gigabyte: read as one first, it is parsed once, not twice. When
+    // that fails the document is probed as any other, so every error is the one it would be.
+    if text.trim_start().starts_with('{')
+        && let Ok(document) = serde_json::from_str::<SubgraphDocument>(text)
+        && document.format == SUBGRAPH_FORMAT
+    {
+        return subgraph(document, source, file, network).map(|c| (Shape::Subgraph, c));
+    }
+    read_probed(source, file, network)
+}
+
+/// [`read_shape`] by the shape the whole document is probed to have.
+fn read_probed(
+    source: &Source,
+    file: FileId,
+    network: &mut Network,
+) -> Result<(Shape, JsonContent), Diagnostic> {
+    let (text, _) = without_bom(&source.text);
     let probe: probe::Probe =
         serde_json::from_str(text).map_err(|e| error(&F801, source, file, &e, "invalid JSON"))?;
     let Some(shape) = probe.0 else {
@@ -117,18 +136,7 @@ pub fn read_shape(
         }
         Shape::Subgraph => {
             let document: SubgraphDocument = typed(source, file, "foon subgraph")?;
-            if document.version != 1 {
-                return Err(Diagnostic::new(
-                    &F803,
-                    file,
-                    first_char(source),
-                    format!("subgraph version {} is not supported", document.version),
-                )
-                .with_note("this foon reads version 1"));
-            }
-            convert::units_from_document(&document, file, network)
-                .map(JsonContent::Units)
-                .map_err(|message| Diagnostic::new(&F803, file, first_char(source), message))?
+            subgraph(document, source, file, network)?
         }
         Shape::FoonApi => {
             let document: FoonApiDocument = typed(source, file, "foon_api document")?;
@@ -136,6 +144,27 @@ pub fn read_shape(
         }
     };
     Ok((shape, content))
+}
+
+/// The units of a subgraph document that matched its schema.
+fn subgraph(
+    document: SubgraphDocument,
+    source: &Source,
+    file: FileId,
+    network: &mut Network,
+) -> Result<JsonContent, Diagnostic> {
+    if document.version != 1 {
+        return Err(Diagnostic::new(
+            &F803,
+            file,
+            first_char(source),
+            format!("subgraph version {} is not supported", document.version),
+        )
+        .with_note("this foon reads version 1"));
+    }
+    convert::units_from_document(&document, file, network)
+        .map(JsonContent::Units)
+        .map_err(|message| Diagnostic::new(&F803, file, first_char(source), message))
 }
 
 /// The diagnostics of a JSON file: syntax, shape, schema, and for subgraphs every rule text
@@ -233,5 +262,66 @@ declare_rule! {
         explanation: "The schemas are in `schema/`. The position given is where the value that breaks it ends.",
         bad: "[{\"label\": \"egg\", \"states\": \"whole\"}]\n",
         good: "[{\"label\": \"egg\", \"states\": [\"whole\"], \"ingredients\": [], \"container\": null}]\n",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reading a document as a subgraph first gives what probing it first gives, on documents
+    /// that are subgraphs, nearly subgraphs or other shapes that open as an object.
+    #[test]
+    fn the_subgraph_first_read_agrees_with_the_probed_one() {
+        let unit = r#"{"inputs": [{"label": "egg", "moves": true, "states": [{"name": "whole"}]}], "motion": {"label": "crack"}, "outputs": [{"label": "egg", "states": [{"name": "cracked"}]}]}"#;
+        let documents = [
+            format!(r#"{{"format": "foon-subgraph", "version": 1, "units": [{unit}]}}"#),
+            format!(
+                "\u{feff}  \n{}",
+                format_args!(r#"{{"format": "foon-subgraph", "version": 1, "units": [{unit}]}}"#)
+            ),
+            format!(r#"{{"format": "foon-subgraph", "version": 2, "units": [{unit}]}}"#),
+            format!(
+                r#"{{"format": "foon-subgraph", "version": 1, "units": [{unit}], "extra": 1}}"#
+            ),
+            format!(r#"{{"format": "other", "version": 1, "units": [{unit}]}}"#),
+            format!(
+                r#"{{"format": "other", "format": "foon-subgraph", "version": 1, "units": [{unit}]}}"#
+            ),
+            format!(
+                r#"{{"format": "foon-subgraph", "format": "other", "version": 1, "units": [{unit}]}}"#
+            ),
+            format!(
+                r#"{{"format": "foon-subgraph", "version": 1, "units": [{unit}, {{"inputs": 3}}]}}"#
+            ),
+            format!(r#"{{"format": "foon-subgraph", "version": 1, "units": [{unit}]"#),
+            format!(r#"{{"format": "foon-subgraph", "version": 1, "units": [{unit}]}} x"#),
+            r#"{"functional_units": []}"#.to_string(),
+            r#"{"recipe": "pancakes"}"#.to_string(),
+            r#"{"format": "foon-subgraph", "version": 1, "units": []}"#.to_string(),
+        ];
+        for text in &documents {
+            let source = Source::new("d.json", text.clone());
+            let read = |first: bool| {
+                let mut network = Network::new();
+                let result = if first {
+                    read_shape(&source, FileId(0), &mut network)
+                } else {
+                    read_probed(&source, FileId(0), &mut network)
+                };
+                format!("{result:?} {:?}", network.units)
+            };
+            assert_eq!(read(true), read(false), "{text}");
+        }
+        // The fast path is taken: the valid documents are read.
+        for text in [&documents[0], &documents[1]] {
+            let source = Source::new("d.json", text.clone());
+            let mut network = Network::new();
+            let read = read_shape(&source, FileId(0), &mut network);
+            assert!(
+                matches!(read, Ok((Shape::Subgraph, JsonContent::Units(ref u))) if u.len() == 1),
+                "{read:?}"
+            );
+        }
     }
 }
