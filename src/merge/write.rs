@@ -173,17 +173,15 @@ impl<'w> Stream<'w> {
         if self.failed.is_some() {
             return;
         }
-        let head: &[u8] = match (self.format, self.written) {
-            (NetworkFormat::Text, 0) => TEXT_HEADER,
-            (NetworkFormat::Text, _) => b"",
-            (NetworkFormat::Json, 0) => {
-                b"{\n  \"format\": \"foon-subgraph\",\n  \"version\": 1,\n  \"units\": [\n    "
-            }
-            (NetworkFormat::Json, _) => b",\n    ",
+        let head: &[&[u8]] = match (self.format, self.written) {
+            (NetworkFormat::Text, 0) => &[TEXT_HEADER],
+            (NetworkFormat::Text, _) => &[],
+            (NetworkFormat::Json, 0) => &[JSON_HEADER, b"    "],
+            (NetworkFormat::Json, _) => &[b",\n    "],
         };
-        let written = self
-            .out
-            .write_all(head)
+        let written = head
+            .iter()
+            .try_for_each(|head| self.out.write_all(head))
             .and_then(|()| self.out.write_all(text));
         self.written += 1;
         if let Err(error) = written {
