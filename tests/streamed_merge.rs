@@ -6,7 +6,8 @@ mod common;
 
 use foon::merge::{Level, MergeOptions, MergeStopped, NetworkFormat, merge, merge_streaming};
 use foon::{Source, SourceDb};
-use std::path::PathBuf;
+use std::ffi::OsStr;
+use std::path::{Path, PathBuf};
 
 /// Copies that differ in their moves flags (F951) and in the composite marker (F952), twice,
 /// so that later copies meet a kept unit written long before.
@@ -125,11 +126,35 @@ impl std::io::Write for Counting {
     }
 }
 
+/// 60,000 synthetic units, then one with an error (F205): a merge refused at its very end.
+fn refused_at_the_end() -> String {
+    let mut text = foon::synthetic::generate(60_000, 5);
+    text.push_str("O\terror quince\t1\nS\twhole\nM\tchop\n//\n");
+    text
+}
+
+/// `late-error.txt` in `dir`, holding [`refused_at_the_end`], and `net.txt`, an old output.
+fn late_error_files(dir: &Path) -> (PathBuf, PathBuf) {
+    let input = dir.join("late-error.txt");
+    std::fs::write(&input, refused_at_the_end()).unwrap();
+    let out = dir.join("net.txt");
+    std::fs::write(&out, "previous network\n").unwrap();
+    (input, out)
+}
+
+/// The binary run with `args`.
+fn foon(args: &[&OsStr]) -> std::process::Output {
+    assert_cmd::Command::cargo_bin("foon")
+        .unwrap()
+        .args(args)
+        .output()
+        .unwrap()
+}
+
 #[test]
 fn a_merge_refused_late_has_written_units_it_then_disowns() {
     let mut db = SourceDb::new();
-    let mut text = foon::synthetic::generate(60_000, 5);
-    text.push_str("O\terror quince\t1\nS\twhole\nM\tchop\n//\n");
+    let text = refused_at_the_end();
     db.add(Source::new("late-error.txt", text));
     let mut out = Vec::new();
     let result = merge_streaming(
@@ -192,20 +217,13 @@ fn a_failed_write_stops_the_reading() {
 #[test]
 fn the_binary_keeps_the_old_output_of_a_refused_streamed_merge() {
     let dir = tempfile::tempdir().unwrap();
-    let input = dir.path().join("late-error.txt");
-    let mut text = foon::synthetic::generate(60_000, 5);
-    text.push_str("O\terror quince\t1\nS\twhole\nM\tchop\n//\n");
-    std::fs::write(&input, text).unwrap();
-    let out = dir.path().join("net.txt");
-    std::fs::write(&out, "previous network\n").unwrap();
-    let run = assert_cmd::Command::cargo_bin("foon")
-        .unwrap()
-        .arg("merge")
-        .arg(&input)
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let (input, out) = late_error_files(dir.path());
+    let run = foon(&[
+        "merge".as_ref(),
+        input.as_ref(),
+        "-o".as_ref(),
+        out.as_ref(),
+    ]);
     assert_eq!(run.status.code(), Some(1));
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(
@@ -219,21 +237,20 @@ fn the_binary_keeps_the_old_output_of_a_refused_streamed_merge() {
         .collect();
     assert!(names.iter().all(|n| !n.contains(".foon-tmp-")), "{names:?}");
     // With --skip-invalid the same merge is written, and equals the merge to stdout.
-    let written = assert_cmd::Command::cargo_bin("foon")
-        .unwrap()
-        .args(["merge", "--skip-invalid"])
-        .arg(&input)
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let written = foon(&[
+        "merge".as_ref(),
+        "--skip-invalid".as_ref(),
+        input.as_ref(),
+        "-o".as_ref(),
+        out.as_ref(),
+    ]);
     assert_eq!(written.status.code(), Some(0));
-    let to_stdout = assert_cmd::Command::cargo_bin("foon")
-        .unwrap()
-        .args(["merge", "--skip-invalid", "--provenance"])
-        .arg(&input)
-        .output()
-        .unwrap();
+    let to_stdout = foon(&[
+        "merge".as_ref(),
+        "--skip-invalid".as_ref(),
+        "--provenance".as_ref(),
+        input.as_ref(),
+    ]);
     let with_provenance = String::from_utf8(to_stdout.stdout).unwrap();
     let without: String = with_provenance
         .lines()
@@ -248,22 +265,15 @@ fn the_binary_keeps_the_old_output_of_a_refused_streamed_merge() {
 #[test]
 fn a_refused_merge_into_a_hard_linked_output_leaves_it_whole() {
     let dir = tempfile::tempdir().unwrap();
-    let input = dir.path().join("late-error.txt");
-    let mut text = foon::synthetic::generate(60_000, 5);
-    text.push_str("O\terror quince\t1\nS\twhole\nM\tchop\n//\n");
-    std::fs::write(&input, text).unwrap();
-    let out = dir.path().join("net.txt");
-    std::fs::write(&out, "previous network\n").unwrap();
+    let (input, out) = late_error_files(dir.path());
     std::fs::hard_link(&out, dir.path().join("link.txt")).unwrap();
-    let run = assert_cmd::Command::cargo_bin("foon")
-        .unwrap()
-        .arg("merge")
-        .arg(&input)
-        .arg("-o")
-        .arg(&out)
-        .arg("--force")
-        .output()
-        .unwrap();
+    let run = foon(&[
+        "merge".as_ref(),
+        input.as_ref(),
+        "-o".as_ref(),
+        out.as_ref(),
+        "--force".as_ref(),
+    ]);
     assert_eq!(run.status.code(), Some(1));
     for name in ["net.txt", "link.txt"] {
         assert_eq!(

@@ -274,7 +274,6 @@ fn merge_streamed(
             format,
             out,
         );
-        bar.finish_and_clear();
         match result {
             Ok(merged) if merged.stats.files > 0 => {
                 outcome = Some(Ok(merged));

@@ -67,7 +67,7 @@ pub(super) fn report_conflicts(
     out: &mut Vec<Diagnostic>,
 ) {
     let motion = network.symbols.resolve(copy.motion.label);
-    if KeptUnit::of(copy).flags != kept.flags {
+    if flags_fingerprint(copy) != kept.flags {
         out.push(
             Diagnostic::new(
                 &F951,

@@ -284,7 +284,7 @@ fn add_variants(merged: &mut Merged, variants: Vec<Diagnostic>) {
         .sort_by_key(|d| (d.file, d.span.start, d.code()));
 }
 
-/// Reads and absorbs every source of `db`: the merged network (its units handed to `sink`
+/// Reads and absorbs every source of `db`: the merged network (its units written to `stream`
 /// when there is one) without the label-variant findings, and the vocabulary to find them in.
 fn absorb_all(
     db: &SourceDb,
