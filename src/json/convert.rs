@@ -163,64 +163,75 @@ pub fn units_from_document(
     file: FileId,
     network: &mut Network,
 ) -> Result<Vec<FunctionalUnit>, String> {
-    let mut units = Vec::with_capacity(document.units.len());
-    for (index, record) in document.units.iter().enumerate() {
-        let inputs = record
-            .inputs
-            .iter()
-            .map(|o| object_from_unit_record(o, network))
-            .collect::<Result<Vec<_>, _>>()?;
-        let outputs = record
-            .outputs
-            .iter()
-            .map(|o| object_from_unit_record(o, network))
-            .collect::<Result<Vec<_>, _>>()?;
-        let m = &record.motion;
-        let times = match &m.times {
-            None => MotionTimes::None,
-            Some(TimesRecord::Word(w)) if w.eq_ignore_ascii_case("assumed") => MotionTimes::Assumed,
-            Some(TimesRecord::Word(w)) => {
-                return Err(format!(
-                    "unit {}: times `{w}` is neither `assumed` nor a list of intervals",
-                    index + 1
-                ));
-            }
-            Some(TimesRecord::Intervals(list)) => {
-                MotionTimes::Intervals(list.iter().map(|[s, e]| (*s, *e)).collect())
-            }
-        };
-        let performer = match m.performer.as_deref() {
-            None => None,
-            Some(p) if p.eq_ignore_ascii_case("robot") => Some(Performer::Robot),
-            Some(p) if p.eq_ignore_ascii_case("human") => Some(Performer::Human),
-            Some(p) => {
-                return Err(format!(
-                    "unit {}: performer `{p}` is neither `robot` nor `human`",
-                    index + 1
-                ));
-            }
-        };
-        let motion = Motion {
-            label: network.symbols.intern(m.label.trim()),
-            composite: m.composite,
-            times,
-            performer,
-            rate: m.rate.map(|r| r + 0.0), // `-0` is 0
+    document
+        .units
+        .iter()
+        .enumerate()
+        .map(|(index, record)| unit_from_record(record, index, file, network))
+        .collect()
+}
+
+/// Record `index` (0-based) of a subgraph document as a unit of `network`, or why it is none.
+pub fn unit_from_record(
+    record: &UnitRecord,
+    index: usize,
+    file: FileId,
+    network: &mut Network,
+) -> Result<FunctionalUnit, String> {
+    let inputs = record
+        .inputs
+        .iter()
+        .map(|o| object_from_unit_record(o, network))
+        .collect::<Result<Vec<_>, _>>()?;
+    let outputs = record
+        .outputs
+        .iter()
+        .map(|o| object_from_unit_record(o, network))
+        .collect::<Result<Vec<_>, _>>()?;
+    let m = &record.motion;
+    let times = match &m.times {
+        None => MotionTimes::None,
+        Some(TimesRecord::Word(w)) if w.eq_ignore_ascii_case("assumed") => MotionTimes::Assumed,
+        Some(TimesRecord::Word(w)) => {
+            return Err(format!(
+                "unit {}: times `{w}` is neither `assumed` nor a list of intervals",
+                index + 1
+            ));
+        }
+        Some(TimesRecord::Intervals(list)) => {
+            MotionTimes::Intervals(list.iter().map(|[s, e]| (*s, *e)).collect())
+        }
+    };
+    let performer = match m.performer.as_deref() {
+        None => None,
+        Some(p) if p.eq_ignore_ascii_case("robot") => Some(Performer::Robot),
+        Some(p) if p.eq_ignore_ascii_case("human") => Some(Performer::Human),
+        Some(p) => {
+            return Err(format!(
+                "unit {}: performer `{p}` is neither `robot` nor `human`",
+                index + 1
+            ));
+        }
+    };
+    let motion = Motion {
+        label: network.symbols.intern(m.label.trim()),
+        composite: m.composite,
+        times,
+        performer,
+        rate: m.rate.map(|r| r + 0.0), // `-0` is 0
+        span: Span::default(),
+    };
+    let line = record.sources.first().map_or(1, |s| s.line);
+    Ok(FunctionalUnit {
+        inputs: inputs.into(),
+        motion,
+        outputs: outputs.into(),
+        origin: Origin {
+            file,
             span: Span::default(),
-        };
-        let line = record.sources.first().map_or(1, |s| s.line);
-        units.push(FunctionalUnit {
-            inputs: inputs.into(),
-            motion,
-            outputs: outputs.into(),
-            origin: Origin {
-                file,
-                span: Span::default(),
-                line,
-            },
-        });
-    }
-    Ok(units)
+            line,
+        },
+    })
 }
 
 fn record_from_object(object: &UnitObject, network: &Network) -> UnitObjectRecord {

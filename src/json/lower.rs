@@ -42,70 +42,49 @@ pub fn check_json(
     vocabulary: Option<&mut Vocabulary>,
 ) -> JsonLinted {
     let utf8 = invalid_utf8(source, file);
-    let mut scratch = Network::new();
-    let (shape, content) = match super::read_shape(source, file, &mut scratch) {
-        Ok(read) => read,
-        Err(d) => {
-            return match utf8.into_iter().next() {
-                // Bad bytes are the cause of most unreadable JSON: said first, as in text.
-                Some(first) => JsonLinted::Unreadable(first),
-                None => JsonLinted::Unreadable(d),
-            };
+    // Bad bytes are the cause of most unreadable JSON: said first, as in text.
+    let unreadable = |d: Diagnostic, utf8: Vec<Diagnostic>| {
+        JsonLinted::Unreadable(utf8.into_iter().next().unwrap_or(d))
+    };
+    let (_, bom) = super::without_bom(&source.text);
+    let fallback = Span::new(bom, (bom + 1).min(source.text.len()));
+    let part_bytes = options.part_bytes.unwrap_or(crate::lint::PART_BYTES);
+    let written = match read_in_chunks(source, file, part_bytes, fallback) {
+        Some(Ok(written)) => written,
+        Some(Err(message)) => {
+            let d = Diagnostic::new(&super::F803, file, super::first_char(source), message);
+            return unreadable(d, utf8);
         }
+        None => match read_whole(source, file, fallback) {
+            Ok(Read::Units(written)) => written,
+            Ok(Read::Objects(records)) => {
+                let mut found = utf8;
+                let (body, bom) = super::without_bom(&source.text);
+                found.extend(super::objects::check(
+                    source,
+                    file,
+                    &records,
+                    &locate(body, bom),
+                ));
+                return JsonLinted::Objects(found);
+            }
+            Err(d) => return unreadable(d, utf8),
+        },
     };
-    let units = match content {
-        JsonContent::Objects(records) => {
-            let mut found = utf8;
-            let (body, bom) = super::without_bom(&source.text);
-            found.extend(super::objects::check(
-                source,
-                file,
-                &records,
-                &locate(body, bom),
-            ));
-            return JsonLinted::Objects(found);
-        }
-        JsonContent::Units(units) => units,
-    };
-    // After the records, not beside them: the two would be alive at once (1.1 GB more for a
-    // 1.46 GB document).
-    let (body, bom) = super::without_bom(&source.text);
-    let positions = locate(body, bom);
-    let places = Places {
-        shape,
-        positions: &positions,
-        fallback: Span::new(bom, (bom + 1).min(source.text.len())),
-    };
+    let Written {
+        text,
+        line_spans,
+        rendered,
+        diagnostics: unwritable,
+        unit_spans,
+    } = written;
     let mut diagnostics = utf8;
-    let mut text = String::new();
-    // For each line of `text`, the span in the JSON it stands for.
-    let mut line_spans: Vec<Span> = Vec::new();
-    let mut rendered: Vec<bool> = Vec::with_capacity(units.len());
-    // Chunks of units written on all cores, a few per core at a time (so that only those are
-    // alive beside the text), joined in order.
-    let batch = WRITE_CHUNK * 4 * rayon::current_num_threads().max(1);
-    for (b, units) in units.chunks(batch).enumerate() {
-        use rayon::prelude::*;
-        let written: Vec<Written> = units
-            .par_chunks(WRITE_CHUNK)
-            .enumerate()
-            .map(|(c, chunk)| {
-                let first = b * batch + c * WRITE_CHUNK;
-                write_units(chunk, first, &scratch, &places, file)
-            })
-            .collect();
-        for chunk in written {
-            diagnostics.extend(chunk.diagnostics);
-            text.push_str(&chunk.text);
-            line_spans.extend(chunk.line_spans);
-            rendered.extend(chunk.rendered);
-        }
-    }
+    diagnostics.extend(unwritable);
     let synthetic = Source::new(source.name.clone(), text);
     let map = |span: Span| -> Span {
         let line = |offset: u32| {
             let index = synthetic.line_index(offset as usize);
-            line_spans.get(index).copied().unwrap_or(places.fallback)
+            line_spans.get(index).copied().unwrap_or(fallback)
         };
         let end = span.end.max(span.start + 1) - 1;
         let (a, b) = (line(span.start), line(end));
@@ -136,10 +115,9 @@ pub fn check_json(
     }
     // The model units: positions of their JSON records.
     let mut text_units = linted.units.into_iter();
-    let mut out_units = Vec::with_capacity(units.len());
-    for (i, &was_rendered) in rendered.iter().enumerate() {
+    let mut out_units = Vec::with_capacity(rendered.len());
+    for (&was_rendered, &span) in rendered.iter().zip(&unit_spans) {
         // The whole record: a finding anywhere inside it is the unit's.
-        let span = places.at(&[&places.unit_path(i)]);
         let line = source.line_col(span.start as usize).0 as u32;
         let model = if was_rendered {
             text_units.next().and_then(|u| u.model)
@@ -169,57 +147,234 @@ pub fn check_json(
     })
 }
 
-/// Units written as text by one task of [`check_json`].
+/// What a JSON document read whole holds.
+enum Read {
+    /// A kitchen or goal list.
+    Objects(Vec<super::ObjectRecord>),
+    /// Units, written as text.
+    Units(Written),
+}
+
+/// Reads a JSON document of any shape with one serde pass over all of it, and writes its units
+/// as text on all cores.
+fn read_whole(source: &Source, file: FileId, fallback: Span) -> Result<Read, Diagnostic> {
+    let mut scratch = Network::new();
+    let (shape, content) = super::read_shape(source, file, &mut scratch)?;
+    let units = match content {
+        JsonContent::Objects(records) => return Ok(Read::Objects(records)),
+        JsonContent::Units(units) => units,
+    };
+    // After the records, not beside them: the two would be alive at once (1.1 GB more for a
+    // 1.46 GB document).
+    let (body, bom) = super::without_bom(&source.text);
+    let positions = locate(body, bom);
+    let places = Places {
+        shape,
+        positions: &positions,
+        fallback,
+        local: false,
+    };
+    let mut all = Written::default();
+    // Chunks of units written on all cores, a few per core at a time (so that only those are
+    // alive beside the text), joined in order.
+    let batch = WRITE_CHUNK * 4 * rayon::current_num_threads().max(1);
+    for (b, units) in units.chunks(batch).enumerate() {
+        use rayon::prelude::*;
+        let written: Vec<Written> = units
+            .par_chunks(WRITE_CHUNK)
+            .enumerate()
+            .map(|(c, chunk)| {
+                let first = b * batch + c * WRITE_CHUNK;
+                let mut out = Written::default();
+                let mut cache = crate::output::text::StateCache::default();
+                for (k, unit) in chunk.iter().enumerate() {
+                    write_unit(
+                        &mut out,
+                        unit,
+                        first + k,
+                        &scratch,
+                        &places,
+                        file,
+                        &mut cache,
+                    );
+                }
+                out
+            })
+            .collect();
+        for chunk in written {
+            all.extend(chunk);
+        }
+    }
+    Ok(Read::Units(all))
+}
+
+/// Reads a foon subgraph document larger than `part_bytes` in chunks of its unit records of
+/// about that size, each parsed, lowered and written as text on its own, on all cores, and
+/// joined in order (see [`super::layout`]). `None` when the document is not one that reads
+/// (or is small): [`read_whole`] then reads it for the same result or the same error. A record
+/// that serde reads but the model cannot hold (a times word other than `assumed`, say) is the
+/// error, the first in the document, as when read whole.
+fn read_in_chunks(
+    source: &Source,
+    file: FileId,
+    part_bytes: usize,
+    fallback: Span,
+) -> Option<Result<Written, String>> {
+    let (body, bom) = super::without_bom(&source.text);
+    if body.len() <= part_bytes {
+        return None;
+    }
+    let layout = super::layout::layout(body)?;
+    // The scan read the whole text: handed back, read again chunk by chunk.
+    source.text.release_all();
+    let skeleton: super::SubgraphDocument = serde_json::from_str(&layout.skeleton).ok()?;
+    if skeleton.format != super::SUBGRAPH_FORMAT || skeleton.version != 1 {
+        return None;
+    }
+    let mut chunks = Vec::new();
+    let (mut first, mut bytes) = (0, 0);
+    for (i, record) in layout.units.iter().enumerate() {
+        bytes += record.len();
+        if bytes >= part_bytes {
+            chunks.push(first..i + 1);
+            (first, bytes) = (i + 1, 0);
+        }
+    }
+    if first < layout.units.len() {
+        chunks.push(first..layout.units.len());
+    }
+    let mut all = Written::default();
+    let mut error = None;
+    let mut readable = true;
+    crate::pipeline::map_in_order_until(
+        &chunks,
+        |indexes| {
+            let chunk = read_chunk(body, bom, &layout.units, indexes.clone(), file, fallback);
+            let records =
+                bom + layout.units[indexes.start].start..bom + layout.units[indexes.end - 1].end;
+            source.text.release(records);
+            chunk
+        },
+        |chunk| {
+            let Some((written, first_error)) = chunk else {
+                readable = false;
+                return std::ops::ControlFlow::Break(());
+            };
+            if error.is_none() {
+                error = first_error;
+                all.extend(written);
+            }
+            std::ops::ControlFlow::Continue(())
+        },
+    );
+    if !readable {
+        return None;
+    }
+    Some(match error {
+        Some(message) => Err(message),
+        None => Ok(all),
+    })
+}
+
+/// The records `indexes` of a subgraph document, parsed, lowered into a network of their own
+/// and written; with the first that the model cannot hold. `None` if serde cannot read one.
+fn read_chunk(
+    body: &str,
+    bom: usize,
+    records: &[std::ops::Range<usize>],
+    indexes: std::ops::Range<usize>,
+    file: FileId,
+    fallback: Span,
+) -> Option<(Written, Option<String>)> {
+    let mut network = Network::new();
+    let mut out = Written::default();
+    let mut cache = crate::output::text::StateCache::default();
+    let mut error = None;
+    for i in indexes {
+        let range = records[i].clone();
+        let text = &body[range.clone()];
+        let record: super::UnitRecord = serde_json::from_str(text).ok()?;
+        if error.is_some() {
+            // Only whether the rest reads still matters.
+            continue;
+        }
+        match super::convert::unit_from_record(&record, i, file, &mut network) {
+            Ok(unit) => {
+                let positions = locate(text, bom + range.start);
+                let places = Places {
+                    shape: Shape::Subgraph,
+                    positions: &positions,
+                    fallback,
+                    local: true,
+                };
+                write_unit(&mut out, &unit, i, &network, &places, file, &mut cache);
+            }
+            Err(message) => error = Some(message),
+        }
+    }
+    Some((out, error))
+}
+
+/// Units written as text by one task of [`read_whole`].
 const WRITE_CHUNK: usize = 4096;
 
 /// The text of a run of units, with what [`check_json`] keeps of each.
+#[derive(Debug, Default, PartialEq)]
 struct Written {
     text: String,
     /// For each line of `text`, the span in the JSON it stands for.
     line_spans: Vec<Span>,
     /// For each unit, whether it was written (a unit with a value text cannot hold is not).
     rendered: Vec<bool>,
+    /// For each unit, its whole record.
+    unit_spans: Vec<Span>,
     diagnostics: Vec<Diagnostic>,
 }
 
-/// Writes `units` (the first is unit `first` of the document) as FOON text, each unit's values
-/// checked first (F804).
-fn write_units(
-    units: &[FunctionalUnit],
-    first: usize,
+impl Written {
+    /// `next` appended: the units after these.
+    fn extend(&mut self, next: Written) {
+        if self.text.is_empty() {
+            self.text = next.text;
+        } else {
+            self.text.push_str(&next.text);
+        }
+        self.line_spans.extend(next.line_spans);
+        self.rendered.extend(next.rendered);
+        self.unit_spans.extend(next.unit_spans);
+        self.diagnostics.extend(next.diagnostics);
+    }
+}
+
+/// Writes `unit` (unit `i` of the document) as FOON text, its values checked first (F804).
+fn write_unit(
+    out: &mut Written,
+    unit: &FunctionalUnit,
+    i: usize,
     scratch: &Network,
     places: &Places,
     file: FileId,
-) -> Written {
-    let mut out = Written {
-        text: String::new(),
-        line_spans: Vec::new(),
-        rendered: Vec::with_capacity(units.len()),
-        diagnostics: Vec::new(),
-    };
-    let mut cache = crate::output::text::StateCache::default();
-    for (k, unit) in units.iter().enumerate() {
-        let i = first + k;
-        let before = out.diagnostics.len();
-        check_writable(unit, i, scratch, places, file, &mut out.diagnostics);
-        if out.diagnostics.len() > before {
-            out.rendered.push(false);
-            continue;
-        }
-        out.rendered.push(true);
-        let start = out.text.len();
-        crate::output::text::write_unit_cached(&mut out.text, unit, scratch, &[], &mut cache);
-        let spans = unit_line_spans(unit, i, scratch, places);
-        let lines = memchr::memchr_iter(b'\n', &out.text.as_bytes()[start..]).count();
-        if lines == spans.len() {
-            out.line_spans.extend(spans);
-        } else {
-            // Not expected (checked values are single-line); the unit's record stands in.
-            out.line_spans
-                .extend(std::iter::repeat_n(places.unit(i), lines));
-        }
+    cache: &mut crate::output::text::StateCache,
+) {
+    out.unit_spans.push(places.at(&[&places.unit_path(i)]));
+    let before = out.diagnostics.len();
+    check_writable(unit, i, scratch, places, file, &mut out.diagnostics);
+    if out.diagnostics.len() > before {
+        out.rendered.push(false);
+        return;
     }
-    out
+    out.rendered.push(true);
+    let start = out.text.len();
+    crate::output::text::write_unit_cached(&mut out.text, unit, scratch, &[], cache);
+    let spans = unit_line_spans(unit, i, scratch, places);
+    let lines = memchr::memchr_iter(b'\n', &out.text.as_bytes()[start..]).count();
+    if lines == spans.len() {
+        out.line_spans.extend(spans);
+    } else {
+        // Not expected (checked values are single-line); the unit's record stands in.
+        out.line_spans
+            .extend(std::iter::repeat_n(places.unit(i), lines));
+    }
 }
 
 /// Paths of the records of one shape.
@@ -227,10 +382,16 @@ struct Places<'a> {
     shape: Shape,
     positions: &'a Positions<'a>,
     fallback: Span,
+    /// Whether `positions` are of one unit record (its root is the record), not of the
+    /// whole document.
+    local: bool,
 }
 
 impl Places<'_> {
     fn unit_path(&self, i: usize) -> String {
+        if self.local {
+            return String::new();
+        }
         match self.shape {
             Shape::Subgraph => format!("units/{i}"),
             Shape::PublicList => format!("{i}"),
@@ -256,7 +417,7 @@ impl Places<'_> {
             (_, true) => "input_nodes",
             (_, false) => "output_nodes",
         };
-        format!("{}/{side}/{j}", self.unit_path(i))
+        self.in_unit(i, &format!("{side}/{j}"))
     }
 
     /// The label of an object record.
@@ -275,23 +436,31 @@ impl Places<'_> {
         Span::new(s.start as usize, s.start as usize + 1)
     }
 
-    fn motion(&self, i: usize) -> Span {
+    /// The path of `rest` inside unit `i`'s record.
+    fn in_unit(&self, i: usize, rest: &str) -> String {
         let unit = self.unit_path(i);
+        if unit.is_empty() {
+            rest.to_string()
+        } else {
+            format!("{unit}/{rest}")
+        }
+    }
+
+    fn motion(&self, i: usize) -> Span {
         self.at(&[
-            &format!("{unit}/motion/label"),
-            &format!("{unit}/motion_node/motion_label"),
-            &format!("{unit}/motion_node"),
-            &format!("{unit}/motion"),
-            &unit,
+            &self.in_unit(i, "motion/label"),
+            &self.in_unit(i, "motion_node/motion_label"),
+            &self.in_unit(i, "motion_node"),
+            &self.in_unit(i, "motion"),
+            &self.unit_path(i),
         ])
     }
 
     fn motion_record(&self, i: usize) -> Span {
-        let unit = self.unit_path(i);
         self.at(&[
-            &format!("{unit}/motion"),
-            &format!("{unit}/motion_node"),
-            &unit,
+            &self.in_unit(i, "motion"),
+            &self.in_unit(i, "motion_node"),
+            &self.unit_path(i),
         ])
     }
 }
@@ -377,6 +546,7 @@ fn check_writable(
     out: &mut Vec<Diagnostic>,
 ) {
     let symbols = &network.symbols;
+    let from = out.len();
     let mut extra = Vec::new();
     let mut report = |span: Span, what: &str, value: &str, why: &str| {
         out.push(
@@ -476,6 +646,11 @@ fn check_writable(
             "no number",
         );
     }
+    // The model's states are in the order of its symbols, which depends on what was read
+    // before: findings at one place are put in an order of their own.
+    out[from..].sort_by(|a, b| {
+        (a.span.start, a.span.end, &a.message).cmp(&(b.span.start, b.span.end, &b.message))
+    });
     out.extend(extra);
 }
 
@@ -505,5 +680,85 @@ declare_rule! {
         explanation: "JSON subgraphs are checked, converted and merged as the FOON text they stand for. A value that text cannot hold would read back as something else (a label holding a newline and `M` injects a motion line; `x,y` becomes two ingredients; `stir*` becomes a composite; a state named `under [pan]` becomes `under` with the related object `pan`), so the unit is refused instead. In a kitchen or goal list such an item can never match an object of a network written as text; the finding points at the character itself (the `\\n` escape).",
         bad: "{\"format\": \"foon-subgraph\", \"version\": 1, \"units\": [{\"inputs\": [{\"label\": \"egg\\nM\\tfake\", \"moves\": true}], \"motion\": {\"label\": \"crack\"}, \"outputs\": [{\"label\": \"egg\", \"states\": [{\"name\": \"cracked\"}]}]}]}\n",
         good: "{\"format\": \"foon-subgraph\", \"version\": 1, \"units\": [{\"inputs\": [{\"label\": \"egg\", \"moves\": true}], \"motion\": {\"label\": \"crack\"}, \"outputs\": [{\"label\": \"egg\", \"states\": [{\"name\": \"cracked\"}]}]}]}\n",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn document(units: usize) -> String {
+        let records: Vec<String> = (0..units)
+            .map(|i| {
+                // States whose symbols are first read in one order and later in the other.
+                let (a, b) = if i % 3 == 0 { ("z", "a") } else { ("a", "z") };
+                format!(
+                    r#"{{"inputs": [{{"label": "thing {i}", "moves": true, "states": [{{"name": "{a}"}}, {{"name": "{b}"}}, {{"name": "contains", "ingredients": ["{b}", "{a}"]}}]}}], "motion": {{"label": "cut"}}, "outputs": [{{"label": "thing {i}", "states": [{{"name": "chopped"}}]}}]}}"#
+                )
+            })
+            .collect();
+        format!(
+            "{{\"format\": \"foon-subgraph\", \"version\": 1, \"units\": [\n{}\n]}}\n",
+            records.join(", ")
+        )
+    }
+
+    fn whole(source: &Source) -> Written {
+        match read_whole(source, FileId(0), Span::new(0, 1)) {
+            Ok(Read::Units(written)) => written,
+            _ => panic!("reads"),
+        }
+    }
+
+    /// The chunked read is taken for a large subgraph and writes what the whole read writes,
+    /// in chunks of one record or many.
+    #[test]
+    fn chunks_write_what_the_whole_document_writes() {
+        let json = document(300);
+        let source = Source::new("d.json", json.clone());
+        let expected = whole(&source);
+        assert_eq!(expected.rendered.len(), 300);
+        for bytes in [1, 700, 4_096, json.len() - 1] {
+            match read_in_chunks(&source, FileId(0), bytes, Span::new(0, 1)) {
+                Some(Ok(written)) => assert!(written == expected, "chunks of {bytes}"),
+                other => panic!("chunks of {bytes}: {other:?}"),
+            }
+        }
+        // Values text cannot hold, in states read in either order: the same findings, in the
+        // same order, at the same places.
+        let tabbed = json
+            .replace("\"name\": \"a\"", "\"name\": \"a\\tb\"")
+            .replace("\"name\": \"z\"", "\"name\": \"z\\ty\"");
+        let source = Source::new("d.json", tabbed);
+        let expected = whole(&source);
+        assert_eq!(expected.diagnostics.len(), 600);
+        match read_in_chunks(&source, FileId(0), 1, Span::new(0, 1)) {
+            Some(Ok(written)) => assert!(written == expected),
+            other => panic!("{other:?}"),
+        }
+        // Small documents, and documents of other shapes or that do not read, are read whole.
+        assert!(read_in_chunks(&source, FileId(0), usize::MAX, Span::new(0, 1)).is_none());
+        for broken in [
+            json.replacen("}, {", "} {", 1),
+            json.replacen("\"version\": 1", "\"version\": 2", 1),
+            json.replacen("\"foon-subgraph\"", "\"other\"", 1),
+            json.replacen("\"motion\"", "\"motions\"", 200),
+            json.clone() + "x",
+        ] {
+            let source = Source::new("d.json", broken);
+            assert!(read_in_chunks(&source, FileId(0), 1, Span::new(0, 1)).is_none());
+        }
+        // A record serde reads and the model cannot hold: the first is the error.
+        let motion = |json: &str, n: usize, with: &str| {
+            let at = json.match_indices("\"cut\"}").nth(n).expect("a motion").0;
+            format!("{}\"cut\", {with}{}", &json[..at], &json[at + 5..])
+        };
+        let bad = motion(&json, 280, r#""times": "never""#);
+        let bad = motion(&bad, 250, r#""performer": "alien""#);
+        let source = Source::new("d.json", bad);
+        match read_in_chunks(&source, FileId(0), 1, Span::new(0, 1)) {
+            Some(Err(message)) => assert!(message.starts_with("unit 251: performer"), "{message}"),
+            other => panic!("{other:?}"),
+        }
     }
 }

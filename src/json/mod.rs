@@ -2,6 +2,7 @@
 //! `functional_units`, kitchen and goal lists) and the subgraph document it writes.
 
 pub mod convert;
+mod layout;
 pub mod lower;
 pub mod objects;
 pub mod positions;
