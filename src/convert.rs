@@ -14,7 +14,7 @@ pub fn convert(source: &Source, file: FileId, to_json: bool) -> Result<String, V
         // Checked as the text it stands for: what lint refuses is not converted.
         use crate::json::lower::{JsonLinted, check_json};
         let options = lint::LintOptions::default();
-        match check_json(source, file, &mut network, &options, None) {
+        match check_json(source, file, Some(&mut network), &options, None) {
             JsonLinted::Units(linted) => {
                 refuse_errors(linted.diagnostics)?;
                 std::mem::take(&mut network.units)

@@ -72,9 +72,22 @@ impl Source {
     }
 
     fn of_text(name: String, text: SourceText) -> Source {
+        let lines = if text.is_mapped() {
+            // Counted a window at a time, each window's pages handed back once counted: a
+            // gigabyte file is not all in memory before any command has read a line of it.
+            let mut lines = LineBlocks::default();
+            let bytes = text.as_bytes();
+            for (w, window) in bytes.chunks(RELEASE_WINDOW).enumerate() {
+                lines.count(window);
+                text.release(w * RELEASE_WINDOW..w * RELEASE_WINDOW + window.len());
+            }
+            lines
+        } else {
+            LineBlocks::new(text.as_bytes())
+        };
         Source {
             name,
-            lines: LineBlocks::new(text.as_bytes()),
+            lines,
             text,
             invalid_utf8: Vec::new(),
         }
@@ -203,6 +216,11 @@ pub const LINE_BLOCK: usize = 512;
 /// Texts at least this large are counted on all cores.
 const PARALLEL_COUNT_BYTES: usize = 4 << 20;
 
+/// The bytes of a mapped text whose lines are counted before its pages are handed back (a
+/// whole number of blocks).
+const RELEASE_WINDOW: usize = 32 << 20;
+const _: () = assert!(RELEASE_WINDOW.is_multiple_of(LINE_BLOCK));
+
 /// A text's line index: for each block of [`LINE_BLOCK`] bytes, the newlines before it. One
 /// vectorised count per block, independent of the others, so a large text is counted on all
 /// cores; 4 bytes a block (a 289 MB file's index is 2.3 MB) whatever the lines' lengths.
@@ -213,8 +231,25 @@ struct LineBlocks {
     newlines: usize,
 }
 
+impl Default for LineBlocks {
+    fn default() -> LineBlocks {
+        LineBlocks {
+            newlines_before: vec![0],
+            newlines: 0,
+        }
+    }
+}
+
 impl LineBlocks {
     fn new(bytes: &[u8]) -> LineBlocks {
+        let mut lines = LineBlocks::default();
+        lines.count(bytes);
+        lines
+    }
+
+    /// Counts the lines of `bytes`, the text after what was counted so far (which ended at a
+    /// block's end, or is all of the text).
+    fn count(&mut self, bytes: &[u8]) {
         use rayon::prelude::*;
         let count = |block: &[u8]| memchr::memchr_iter(b'\n', block).count() as u32;
         let counts: Vec<u32> = if bytes.len() >= PARALLEL_COUNT_BYTES {
@@ -222,17 +257,11 @@ impl LineBlocks {
         } else {
             bytes.chunks(LINE_BLOCK).map(count).collect()
         };
-        let mut newlines_before = Vec::with_capacity(counts.len() + 1);
-        let mut newlines = 0usize;
-        newlines_before.push(0);
+        self.newlines_before.reserve(counts.len());
         for c in counts {
-            newlines += c as usize;
+            self.newlines += c as usize;
             // Positions are 32-bit, and so is any count of newlines in them.
-            newlines_before.push(newlines as u32);
-        }
-        LineBlocks {
-            newlines_before,
-            newlines,
+            self.newlines_before.push(self.newlines as u32);
         }
     }
 }
@@ -329,7 +358,29 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceDb {
 
 #[cfg(test)]
 mod line_index_tests {
-    use super::{LINE_BLOCK, Source};
+    use super::{LINE_BLOCK, RELEASE_WINDOW, Source};
+
+    /// A mapped text's lines are counted a window at a time: the index is the one of the
+    /// whole text counted at once.
+    #[test]
+    fn a_mapped_text_is_indexed_as_a_string() {
+        use std::io::Write;
+        let line = "O\tsome label\t1\n";
+        let text = line.repeat(RELEASE_WINDOW / line.len() * 2 + 3) + "end";
+        let mut file = tempfile::tempfile().expect("temporary file");
+        file.write_all(text.as_bytes()).expect("written");
+        // SAFETY: a temporary file no one else has.
+        let map = unsafe { memmap2::Mmap::map(&file) }.expect("mapped");
+        let slot = crate::source::MapSlot::take().expect("a slot");
+        let mapped = Source::from_map("m", map, slot);
+        assert!(mapped.text.is_mapped());
+        let string = Source::new("s", text.clone());
+        assert_eq!(mapped.line_count(), string.line_count());
+        assert_eq!(mapped.lines.newlines_before, string.lines.newlines_before);
+        for offset in [0, RELEASE_WINDOW - 1, RELEASE_WINDOW, text.len()] {
+            assert_eq!(mapped.line_col(offset), string.line_col(offset));
+        }
+    }
 
     /// Every offset's line and every line's range, against a plain scan, for texts of a few
     /// blocks with and without a last newline, empty lines, CRLF, and lines longer than a

@@ -186,3 +186,117 @@ fn findings_point_into_their_own_records_across_chunks() {
         slice(repeat)
     );
 }
+
+/// A large JSON subgraph is read in chunks of its records on all cores; any document that does
+/// not read as one, however nearly, is read whole for its error. Either way a document reports
+/// what it reports read whole: the same findings at the same places.
+#[test]
+fn a_json_document_read_in_chunks_reports_what_it_reports_read_whole() {
+    let db = as_json("network.json", foon::synthetic::generate(400, 5));
+    let json = db.get(FileId(0)).text.to_string();
+    let value: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let compact = serde_json::to_string(&value).unwrap();
+    // The `n`th record's opening, for edits late in the document.
+    let record = |json: &str, n: usize| json.match_indices("\"inputs\"").nth(n).unwrap().0;
+    let edit = |json: &str, n: usize, with: &str| {
+        let at = record(json, n);
+        format!("{}{with}{}", &json[..at], &json[at..])
+    };
+    let motion = |json: &str, n: usize, with: &str| {
+        let at = json[record(json, n)..].find("\"motion\": {").unwrap() + record(json, n);
+        let at = at + "\"motion\": {".len();
+        format!("{}{with}, {}", &json[..at], &json[at..])
+    };
+    let between = |json: &str, n: usize, with: &str| {
+        let at = json[..record(json, n)].rfind(',').unwrap();
+        format!("{}{with}{}", &json[..at], &json[at + 1..])
+    };
+    let documents = [
+        ("as written", json.clone()),
+        ("with a byte-order mark", format!("\u{feff}{json}")),
+        ("on one line", compact.clone()),
+        ("an unknown field late", edit(&json, 350, "\"extra\": 1, ")),
+        ("no comma between two records", between(&json, 350, " ")),
+        (
+            "a form feed between two records",
+            between(&json, 350, ",\u{c}"),
+        ),
+        (
+            "a times word late",
+            motion(&json, 350, "\"times\": \"never\""),
+        ),
+        (
+            "a performer late and a times word later",
+            motion(
+                &motion(&json, 390, "\"times\": \"never\""),
+                300,
+                "\"performer\": \"alien\"",
+            ),
+        ),
+        (
+            "a times word late and an unknown field later",
+            edit(
+                &motion(&json, 200, "\"times\": \"never\""),
+                390,
+                "\"x\": 1, ",
+            ),
+        ),
+        (
+            "version 2",
+            json.replacen("\"version\": 1", "\"version\": 2", 1),
+        ),
+        (
+            "another format",
+            json.replacen("\"foon-subgraph\"", "\"foon-other\"", 1),
+        ),
+        (
+            "an extra member",
+            json.replacen("\"version\": 1", "\"version\": 1, \"extra\": true", 1),
+        ),
+        (
+            "units twice",
+            json.replacen("\"version\": 1", "\"units\": [], \"version\": 1", 1),
+        ),
+        (
+            "an escaped key",
+            json.replacen("\"units\"", "\"\\u0075nits\"", 1),
+        ),
+        ("text after the document", format!("{json} []")),
+        (
+            "the document cut short",
+            json[..json.len() - 40].to_string(),
+        ),
+        (
+            "labels text cannot hold",
+            json.replace("\"label\": \"tomato\"", "\"label\": \"to\\tmato\""),
+        ),
+    ];
+    for (what, document) in documents {
+        let mut db = SourceDb::new();
+        db.add(Source::new("network.json", document));
+        let whole = foon::lint::lint_with(&db, &options(WHOLE));
+        assert!(
+            what == "as written"
+                || what == "with a byte-order mark"
+                || what == "on one line"
+                || what == "an escaped key"
+                || whole
+                    .diagnostics
+                    .iter()
+                    .any(|d| d.code().starts_with("F80")),
+            "{what}: a JSON finding"
+        );
+        let whole_text = rendered(&db, &whole);
+        for size in [1, 4_096] {
+            let report = foon::lint::lint_with(&db, &options(size));
+            assert_eq!(
+                report.diagnostics, whole.diagnostics,
+                "{what}, parts of {size}"
+            );
+            assert!(
+                rendered(&db, &report) == whole_text,
+                "{what}, parts of {size}"
+            );
+        }
+    }
+}

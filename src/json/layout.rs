@@ -27,8 +27,9 @@ pub struct UnitsLayout {
 
 /// The layout of `body` (a document without its byte-order mark) when it is an object with one
 /// `units` member holding a list; `None` for anything else, or when a key is written with
-/// escapes (it might spell `units`).
-pub fn layout(body: &str) -> Option<UnitsLayout> {
+/// escapes (it might spell `units`). `scanned` is told the ranges of records read, a few
+/// megabytes at a time, so that a mapped text's pages can be handed back as the scan goes.
+pub fn layout(body: &str, scanned: &mut dyn FnMut(Range<usize>)) -> Option<UnitsLayout> {
     let b = body.as_bytes();
     let mut i = skip_ws(b, 0);
     if b.get(i) != Some(&b'{') {
@@ -59,7 +60,7 @@ pub fn layout(body: &str) -> Option<UnitsLayout> {
             if list.is_some() || b.get(i) != Some(&b'[') {
                 return None;
             }
-            let (units, close) = records(b, i + 1)?;
+            let (units, close) = records(b, i + 1, scanned)?;
             list = Some((i, close, units));
             i = close + 1;
         } else {
@@ -80,18 +81,27 @@ pub fn layout(body: &str) -> Option<UnitsLayout> {
 }
 
 /// The values of a list whose `[` is just before `i`, and where its `]` is.
-fn records(b: &[u8], i: usize) -> Option<(Vec<Range<usize>>, usize)> {
+fn records(
+    b: &[u8],
+    i: usize,
+    scanned: &mut dyn FnMut(Range<usize>),
+) -> Option<(Vec<Range<usize>>, usize)> {
     let mut units = Vec::new();
     let mut i = skip_ws(b, i);
     if b.get(i) == Some(&b']') {
         return Some((units, i));
     }
+    let mut told = 0;
     loop {
         let end = skip_value(b, i)?;
         if end == i {
             return None;
         }
         units.push(i..end);
+        if end - told >= SCANNED_BYTES {
+            scanned(told..end);
+            told = end;
+        }
         i = skip_ws(b, end);
         match b.get(i)? {
             b',' => i = skip_ws(b, i + 1),
@@ -100,6 +110,9 @@ fn records(b: &[u8], i: usize) -> Option<(Vec<Range<usize>>, usize)> {
         }
     }
 }
+
+/// How many bytes of records [`layout`] reads between two calls of its `scanned`.
+const SCANNED_BYTES: usize = 32 << 20;
 
 /// JSON's whitespace: four characters, not every ASCII one.
 fn is_ws(c: u8) -> bool {
@@ -164,14 +177,14 @@ mod tests {
     #[test]
     fn finds_each_record_and_the_rest() {
         let body = r#" {"format": "foon-subgraph", "units" : [ {"a": "]\"}", "b": [1, {}]} ,{} ], "version": 1} "#;
-        let found = layout(body).expect("a layout");
+        let found = layout(body, &mut |_| {}).expect("a layout");
         let records: Vec<&str> = found.units.iter().map(|r| &body[r.clone()]).collect();
         assert_eq!(records, [r#"{"a": "]\"}", "b": [1, {}]}"#, "{}"]);
         assert_eq!(
             found.skeleton,
             r#" {"format": "foon-subgraph", "units" : [], "version": 1} "#
         );
-        let empty = layout(r#"{"units": [ ]}"#).expect("a layout");
+        let empty = layout(r#"{"units": [ ]}"#, &mut |_| {}).expect("a layout");
         assert!(empty.units.is_empty());
         assert_eq!(empty.skeleton, r#"{"units": []}"#);
     }
@@ -192,7 +205,7 @@ mod tests {
             r#"{"units": [] "x": 1}"#,
             r#"{"format": "a\"b"#,
         ] {
-            assert!(layout(body).is_none(), "{body}");
+            assert!(layout(body, &mut |_| {}).is_none(), "{body}");
         }
     }
 
@@ -203,6 +216,6 @@ mod tests {
             "[".repeat(100_000),
             "]".repeat(100_000)
         );
-        assert_eq!(layout(&body).expect("a layout").units.len(), 1);
+        assert_eq!(layout(&body, &mut |_| {}).expect("a layout").units.len(), 1);
     }
 }

@@ -33,11 +33,11 @@ pub enum JsonLinted {
 }
 
 /// Reads, lowers into `network` and checks one JSON file; labels are counted into `vocabulary`
-/// when one is given (with JSON positions).
+/// when one is given (with JSON positions). Without a `network` only the findings are made.
 pub fn check_json(
     source: &Source,
     file: FileId,
-    network: &mut Network,
+    mut network: Option<&mut Network>,
     options: &LintOptions,
     vocabulary: Option<&mut Vocabulary>,
 ) -> JsonLinted {
@@ -77,6 +77,7 @@ pub fn check_json(
         rendered,
         diagnostics: unwritable,
         unit_spans,
+        unit_lines,
     } = written;
     let mut diagnostics = utf8;
     diagnostics.extend(unwritable);
@@ -94,7 +95,13 @@ pub fn check_json(
     let linted = if synthetic.text.is_empty() {
         LintedFile::default()
     } else {
-        crate::lint::check_text_in_parts(&synthetic, file, network, options, Some(&mut local))
+        crate::lint::check_text_in_parts(
+            &synthetic,
+            file,
+            network.as_deref_mut(),
+            options,
+            Some(&mut local),
+        )
     };
     for mut d in linted.diagnostics {
         if d.file == file {
@@ -116,16 +123,15 @@ pub fn check_json(
     // The model units: positions of their JSON records.
     let mut text_units = linted.units.into_iter();
     let mut out_units = Vec::with_capacity(rendered.len());
-    for (&was_rendered, &span) in rendered.iter().zip(&unit_spans) {
+    for ((&was_rendered, &span), &line) in rendered.iter().zip(&unit_spans).zip(&unit_lines) {
         // The whole record: a finding anywhere inside it is the unit's.
-        let line = source.line_col(span.start as usize).0 as u32;
         let model = if was_rendered {
             text_units.next().and_then(|u| u.model)
         } else {
             None
         };
         if let Some(m) = model
-            && let Some(unit) = network.units.get_mut(m)
+            && let Some(unit) = network.as_deref_mut().and_then(|n| n.units.get_mut(m))
         {
             unit.origin.span = span;
             unit.origin.line = line;
@@ -197,6 +203,7 @@ fn read_whole(source: &Source, file: FileId, fallback: Span) -> Result<Read, Dia
                         file,
                         &mut cache,
                     );
+                    out.count_line(source);
                 }
                 out
             })
@@ -224,7 +231,9 @@ fn read_in_chunks(
     if body.len() <= part_bytes {
         return None;
     }
-    let layout = super::layout::layout(body)?;
+    let layout = super::layout::layout(body, &mut |records| {
+        source.text.release(bom + records.start..bom + records.end);
+    })?;
     // The scan read the whole text: handed back, read again chunk by chunk.
     source.text.release_all();
     let skeleton: super::SubgraphDocument = serde_json::from_str(&layout.skeleton).ok()?;
@@ -249,7 +258,7 @@ fn read_in_chunks(
     crate::pipeline::map_in_order_until(
         &chunks,
         |indexes| {
-            let chunk = read_chunk(body, bom, &layout.units, indexes.clone(), file, fallback);
+            let chunk = read_chunk(source, &layout.units, indexes.clone(), file, fallback);
             let records =
                 bom + layout.units[indexes.start].start..bom + layout.units[indexes.end - 1].end;
             source.text.release(records);
@@ -279,13 +288,13 @@ fn read_in_chunks(
 /// The records `indexes` of a subgraph document, parsed, lowered into a network of their own
 /// and written; with the first that the model cannot hold. `None` if serde cannot read one.
 fn read_chunk(
-    body: &str,
-    bom: usize,
+    source: &Source,
     records: &[std::ops::Range<usize>],
     indexes: std::ops::Range<usize>,
     file: FileId,
     fallback: Span,
 ) -> Option<(Written, Option<String>)> {
+    let (body, bom) = super::without_bom(&source.text);
     let mut network = Network::new();
     let mut out = Written::default();
     let mut cache = crate::output::text::StateCache::default();
@@ -308,6 +317,7 @@ fn read_chunk(
                     local: true,
                 };
                 write_unit(&mut out, &unit, i, &network, &places, file, &mut cache);
+                out.count_line(source);
             }
             Err(message) => error = Some(message),
         }
@@ -326,12 +336,22 @@ struct Written {
     line_spans: Vec<Span>,
     /// For each unit, whether it was written (a unit with a value text cannot hold is not).
     rendered: Vec<bool>,
-    /// For each unit, its whole record.
+    /// For each unit, its whole record, and the line (1-based) where it starts.
     unit_spans: Vec<Span>,
+    unit_lines: Vec<u32>,
     diagnostics: Vec<Diagnostic>,
 }
 
 impl Written {
+    /// Counts the line of the last unit's record, while its text is at hand (a mapped
+    /// document's pages are handed back chunk by chunk).
+    fn count_line(&mut self, source: &Source) {
+        if let Some(span) = self.unit_spans.last() {
+            self.unit_lines
+                .push(source.line_index(span.start as usize) as u32 + 1);
+        }
+    }
+
     /// `next` appended: the units after these.
     fn extend(&mut self, next: Written) {
         if self.text.is_empty() {
@@ -342,6 +362,7 @@ impl Written {
         self.line_spans.extend(next.line_spans);
         self.rendered.extend(next.rendered);
         self.unit_spans.extend(next.unit_spans);
+        self.unit_lines.extend(next.unit_lines);
         self.diagnostics.extend(next.diagnostics);
     }
 }

@@ -171,11 +171,10 @@ fn subgraph(
 /// The diagnostics of a JSON file: syntax, shape, schema, and for subgraphs every rule text
 /// gets (see [`lower`]).
 pub fn lint(source: &Source, file: FileId) -> Vec<Diagnostic> {
-    let mut network = Network::new();
     match lower::check_json(
         source,
         file,
-        &mut network,
+        None,
         &crate::lint::LintOptions::default(),
         None,
     ) {

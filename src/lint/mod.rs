@@ -221,18 +221,33 @@ pub fn check_text(
 /// part is checked with a network of its own, absorbed into `network` in order, and the rules
 /// over the whole file are joined as [`lint_with`] joins them. For a large text that exists only
 /// in memory (the FOON text a JSON subgraph stands for), so that no syntax tree of all of it is
-/// ever alive.
+/// ever alive. Without a `network` (a lint, which needs only the findings) each part's network
+/// is dropped with it, and no unit has a model.
 pub fn check_text_in_parts(
     source: &Source,
     file: FileId,
-    network: &mut Network,
+    mut network: Option<&mut Network>,
     options: &LintOptions,
     vocabulary: Option<&mut vocabulary::Vocabulary>,
 ) -> LintedFile {
     use rayon::prelude::*;
     let parts = options.parts(source);
     if parts.len() <= 1 {
-        return check_text(source, file, network, options, vocabulary);
+        let mut scratch = Network::new();
+        let keeps = network.is_some();
+        let mut linted = check_text(
+            source,
+            file,
+            network.unwrap_or(&mut scratch),
+            options,
+            vocabulary,
+        );
+        if !keeps {
+            for unit in &mut linted.units {
+                unit.model = None;
+            }
+        }
+        return linted;
     }
     let counting = vocabulary.is_some();
     let check = |part: &syntax::Part| {
@@ -254,13 +269,21 @@ pub fn check_text_in_parts(
     for batch in parts.chunks(batch) {
         let done: Vec<_> = batch.par_iter().map(check).collect();
         for (mut part, own, part_words) in done {
-            let offset = network.units.len();
-            let arrived = network.absorb_objects(own);
-            network.units.extend(arrived);
-            units.extend(part.units.drain(..).map(|mut u| {
-                u.model = u.model.map(|m| m + offset);
-                u
-            }));
+            match network.as_deref_mut() {
+                Some(network) => {
+                    let offset = network.units.len();
+                    let arrived = network.absorb_objects(own);
+                    network.units.extend(arrived);
+                    units.extend(part.units.drain(..).map(|mut u| {
+                        u.model = u.model.map(|m| m + offset);
+                        u
+                    }));
+                }
+                None => units.extend(part.units.drain(..).map(|mut u| {
+                    u.model = None;
+                    u
+                })),
+            }
             allows.append(&mut part.allows);
             checks.add(file, &mut part, &mut diagnostics);
             words.absorb(part_words);
@@ -753,15 +776,8 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
     let check = |work: &Work| match work {
         Work::Json(file) => {
             use crate::json::lower::{JsonLinted, check_json};
-            let mut network = Network::new();
             let mut words = vocabulary::Vocabulary::default();
-            match check_json(
-                db.get(*file),
-                *file,
-                &mut network,
-                options,
-                Some(&mut words),
-            ) {
+            match check_json(db.get(*file), *file, None, options, Some(&mut words)) {
                 JsonLinted::Objects(found) => Done::Diagnostics(found),
                 JsonLinted::Units(linted) => Done::Json {
                     diagnostics: linted.diagnostics,

@@ -303,13 +303,11 @@ fn analyze(path: &Path, source: Source, file: FileId, options: &LintOptions) -> 
     let (local, id_uses, index) = match kind {
         FileKind::Json => {
             use crate::json::lower::{JsonLinted, check_json};
-            let mut network = Network::new();
-            let found =
-                match check_json(&source, file, &mut network, options, Some(&mut vocabulary)) {
-                    JsonLinted::Objects(found) => found,
-                    JsonLinted::Units(linted) => linted.diagnostics,
-                    JsonLinted::Unreadable(d) => vec![d],
-                };
+            let found = match check_json(&source, file, None, options, Some(&mut vocabulary)) {
+                JsonLinted::Objects(found) => found,
+                JsonLinted::Units(linted) => linted.diagnostics,
+                JsonLinted::Unreadable(d) => vec![d],
+            };
             (found, Vec::new(), FileIndex::default())
         }
         FileKind::Rates => (

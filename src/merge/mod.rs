@@ -609,7 +609,7 @@ fn read_file(
         crate::FileKind::Json => {
             // Checked as the text it stands for, with JSON positions.
             use json::lower::{JsonLinted, check_json};
-            match check_json(source, file, &mut network, options, counted) {
+            match check_json(source, file, Some(&mut network), options, counted) {
                 JsonLinted::Objects(_) => return FileRead::Skipped,
                 JsonLinted::Unreadable(d) => return FileRead::Refused(Box::new(d)),
                 JsonLinted::Units(linted) => (

@@ -62,8 +62,21 @@ impl SourceText {
     /// The mapped file as text; `Err` gives the mapping back when it is not UTF-8 (the caller
     /// then makes an owned, lossily converted text and remembers where).
     pub fn mapped(map: memmap2::Mmap, slot: MapSlot) -> Result<SourceText, memmap2::Mmap> {
-        if !is_utf8(&map) {
-            return Err(map);
+        // Checked a window at a time, each window's pages handed back once checked, so that
+        // a gigabyte file is not all in memory before a command reads it.
+        let mut start = 0;
+        while start < map.len() {
+            // A window ends before a character's first byte (at most three continuation
+            // bytes follow one), so the windows are UTF-8 when the whole is.
+            let mut stop = map.len().min(start + CHECK_WINDOW);
+            while stop < map.len().min(start + CHECK_WINDOW + 4) && map[stop] & 0xC0 == 0x80 {
+                stop += 1;
+            }
+            if !is_utf8(&map[start..stop]) {
+                return Err(map);
+            }
+            release_pages(&map, start..stop);
+            start = stop;
         }
         Ok(SourceText(Repr::Mapped(Arc::new(Mapped {
             map,
@@ -84,31 +97,9 @@ impl SourceText {
     /// a hint, for text that is not needed for a while. Reading them later reads them again
     /// from the page cache.
     pub fn release(&self, range: Range<usize>) {
-        let Repr::Mapped(mapped) = &self.0 else {
-            return;
-        };
-        let len = mapped.map.len();
-        let page = page_size();
-        let start = range.start.min(len).next_multiple_of(page);
-        // The last page is whole to the mapping when the range reaches the end of the text.
-        let end = if range.end >= len {
-            len
-        } else {
-            range.end - range.end % page
-        };
-        if start >= end {
-            return;
+        if let Repr::Mapped(mapped) = &self.0 {
+            release_pages(&mapped.map, range);
         }
-        // SAFETY: the mapping is a read-only shared mapping of a file: dropping its pages only
-        // makes the next read fault them in again from the file, and no reference into them
-        // is invalidated (the bytes read back are the file's, as the mapping always shows).
-        let _ = unsafe {
-            mapped.map.unchecked_advise_range(
-                memmap2::UncheckedAdvice::DontNeed,
-                start,
-                end - start,
-            )
-        };
     }
 
     /// [`SourceText::release`] of the whole text.
@@ -131,6 +122,28 @@ fn mapped_str(mapped: &Mapped) -> &str {
     unsafe { std::str::from_utf8_unchecked(&mapped.map) }
 }
 
+/// Hands back the whole pages of `range` of `map` to the system (see [`SourceText::release`]).
+fn release_pages(map: &memmap2::Mmap, range: Range<usize>) {
+    let len = map.len();
+    let page = page_size();
+    let start = range.start.min(len).next_multiple_of(page);
+    // The last page is whole to the mapping when the range reaches the end of the text.
+    let end = if range.end >= len {
+        len
+    } else {
+        range.end - range.end % page
+    };
+    if start >= end {
+        return;
+    }
+    // SAFETY: the mapping is a read-only shared mapping of a file: dropping its pages only
+    // makes the next read fault them in again from the file, and no reference into them
+    // is invalidated (the bytes read back are the file's, as the mapping always shows).
+    let _ = unsafe {
+        map.unchecked_advise_range(memmap2::UncheckedAdvice::DontNeed, start, end - start)
+    };
+}
+
 /// The system's page size (what `madvise` counts in).
 fn page_size() -> usize {
     // SAFETY: sysconf has no preconditions.
@@ -140,6 +153,9 @@ fn page_size() -> usize {
 
 /// Whether `bytes` are UTF-8, checked on all cores in pieces cut before a byte that starts a
 /// character (a piece then is UTF-8 exactly when its part of the whole is).
+/// The bytes of a mapping checked to be UTF-8 before their pages are handed back.
+const CHECK_WINDOW: usize = 32 << 20;
+
 fn is_utf8(bytes: &[u8]) -> bool {
     use rayon::prelude::*;
     const PIECE: usize = 4 << 20;
@@ -263,6 +279,31 @@ mod tests {
         cut.push(0xC3);
         cut.extend(b"bcd");
         assert!(!is_utf8(&cut));
+    }
+
+    /// A mapping is checked a window at a time: a character across a window's end is valid,
+    /// an invalid byte in any window, or a first byte cut from its continuation at a window's
+    /// end, is not.
+    #[test]
+    fn a_mapping_is_checked_across_windows() {
+        let mut text = "é".repeat(CHECK_WINDOW / 2 + 7).into_bytes();
+        text.insert(0, b'a');
+        assert!(SourceText::mapped(map(&text), MapSlot::take().expect("a slot")).is_ok());
+        for at in [
+            CHECK_WINDOW - 1,
+            CHECK_WINDOW,
+            CHECK_WINDOW + 1,
+            text.len() - 1,
+        ] {
+            let mut bad = text.clone();
+            bad[at] = 0xFF;
+            let mapped = SourceText::mapped(map(&bad), MapSlot::take().expect("a slot"));
+            assert!(mapped.is_err(), "invalid byte at {at}");
+        }
+        let mut cut = "a".repeat(CHECK_WINDOW - 1).into_bytes();
+        cut.push(0xC3);
+        cut.extend(b"bcd");
+        assert!(SourceText::mapped(map(&cut), MapSlot::take().expect("a slot")).is_err());
     }
 
     /// A released mapped text reads the same afterwards, in whole and in part.
