@@ -11,7 +11,7 @@
 //!
 //! Linear in the document: one serde pass, one position pass, the text rules' own cost.
 
-use super::positions::{Positions, locate};
+use super::positions::{Positions, Step, locate};
 use super::{JsonContent, Shape};
 use crate::diagnostic::Diagnostic;
 use crate::lint::vocabulary::Vocabulary;
@@ -377,7 +377,7 @@ fn write_unit(
     file: FileId,
     cache: &mut crate::output::text::StateCache,
 ) {
-    out.unit_spans.push(places.at(&[&places.unit_path(i)]));
+    out.unit_spans.push(places.record(i));
     let before = out.diagnostics.len();
     check_writable(unit, i, scratch, places, file, &mut out.diagnostics);
     if out.diagnostics.len() > before {
@@ -408,81 +408,98 @@ struct Places<'a> {
     local: bool,
 }
 
+/// A path inside a unit's record, as steps (no string is built for a lookup: a million units
+/// look up a dozen paths each).
+type Steps = smallvec::SmallVec<[Step<'static>; 6]>;
+
 impl Places<'_> {
-    fn unit_path(&self, i: usize) -> String {
+    /// The steps from the root of `positions` to unit `i`'s record.
+    fn unit_steps(&self, i: usize) -> Steps {
+        let mut steps = Steps::new();
         if self.local {
-            return String::new();
+            return steps;
         }
         match self.shape {
-            Shape::Subgraph => format!("units/{i}"),
-            Shape::PublicList => format!("{i}"),
-            Shape::FoonApi => format!("functional_units/{i}"),
-            Shape::Objects => String::new(),
+            Shape::Subgraph => steps.extend([Step::Key("units"), Step::Index(i)]),
+            Shape::PublicList => steps.push(Step::Index(i)),
+            Shape::FoonApi => steps.extend([Step::Key("functional_units"), Step::Index(i)]),
+            Shape::Objects => {}
         }
+        steps
     }
 
-    fn at(&self, paths: &[&str]) -> Span {
-        self.positions.first(paths).unwrap_or(self.fallback)
+    /// The span of the first of `paths` (inside unit `i`'s record) that exists.
+    fn find(&self, i: usize, paths: &[&[Step<'static>]]) -> Span {
+        let unit = self.unit_steps(i);
+        let mut steps = Steps::new();
+        for rest in paths {
+            steps.clear();
+            steps.extend_from_slice(&unit);
+            steps.extend_from_slice(rest);
+            if let Some(span) = self.positions.find(&steps) {
+                return span;
+            }
+        }
+        self.fallback
+    }
+
+    /// Unit `i`'s whole record.
+    fn record(&self, i: usize) -> Span {
+        self.find(i, &[&[]])
     }
 
     /// The opening `{` of unit `i`'s record.
     fn unit(&self, i: usize) -> Span {
-        let s = self.at(&[&self.unit_path(i)]);
+        let s = self.record(i);
         Span::new(s.start as usize, s.start as usize + 1)
     }
 
-    fn object_path(&self, i: usize, input: bool, j: usize) -> String {
-        let side = match (self.shape, input) {
+    fn side(&self, input: bool) -> Step<'static> {
+        Step::Key(match (self.shape, input) {
             (Shape::Subgraph, true) => "inputs",
             (Shape::Subgraph, false) => "outputs",
             (_, true) => "input_nodes",
             (_, false) => "output_nodes",
-        };
-        self.in_unit(i, &format!("{side}/{j}"))
+        })
     }
 
     /// The label of an object record.
     fn object_label(&self, i: usize, input: bool, j: usize) -> Span {
-        let object = self.object_path(i, input, j);
-        self.at(&[
-            &format!("{object}/label"),
-            &format!("{object}/object_label"),
-            &object,
-        ])
+        let (side, j) = (self.side(input), Step::Index(j));
+        self.find(
+            i,
+            &[
+                &[side, j, Step::Key("label")],
+                &[side, j, Step::Key("object_label")],
+                &[side, j],
+            ],
+        )
     }
 
     /// The opening `{` of an object record: its states, ingredients and flags.
     fn object(&self, i: usize, input: bool, j: usize) -> Span {
-        let s = self.at(&[&self.object_path(i, input, j)]);
+        let s = self.find(i, &[&[self.side(input), Step::Index(j)]]);
         Span::new(s.start as usize, s.start as usize + 1)
     }
 
-    /// The path of `rest` inside unit `i`'s record.
-    fn in_unit(&self, i: usize, rest: &str) -> String {
-        let unit = self.unit_path(i);
-        if unit.is_empty() {
-            rest.to_string()
-        } else {
-            format!("{unit}/{rest}")
-        }
-    }
-
     fn motion(&self, i: usize) -> Span {
-        self.at(&[
-            &self.in_unit(i, "motion/label"),
-            &self.in_unit(i, "motion_node/motion_label"),
-            &self.in_unit(i, "motion_node"),
-            &self.in_unit(i, "motion"),
-            &self.unit_path(i),
-        ])
+        self.find(
+            i,
+            &[
+                &[Step::Key("motion"), Step::Key("label")],
+                &[Step::Key("motion_node"), Step::Key("motion_label")],
+                &[Step::Key("motion_node")],
+                &[Step::Key("motion")],
+                &[],
+            ],
+        )
     }
 
     fn motion_record(&self, i: usize) -> Span {
-        self.at(&[
-            &self.in_unit(i, "motion"),
-            &self.in_unit(i, "motion_node"),
-            &self.unit_path(i),
-        ])
+        self.find(
+            i,
+            &[&[Step::Key("motion")], &[Step::Key("motion_node")], &[]],
+        )
     }
 }
 

@@ -51,6 +51,30 @@ impl Positions<'_> {
         ))
     }
 
+    /// The span of the value at `steps` from the root: [`Positions::get`] without a path
+    /// string to build and split.
+    pub fn find(&self, steps: &[Step]) -> Option<Span> {
+        let mut node = *self.nodes.first()?;
+        let b = self.text.as_bytes();
+        for step in steps {
+            let children = &self.children[node.first as usize..(node.first + node.count) as usize];
+            let array = b.get(node.start as usize) == Some(&b'[');
+            node = match *step {
+                Step::Index(index) if array => self.nodes[*children.get(index)? as usize],
+                Step::Key(key) if !array => children
+                    .iter()
+                    .rev()
+                    .map(|&c| self.nodes[c as usize])
+                    .find(|c| c.key != u32::MAX && key_is(b, c.key as usize, key))?,
+                _ => return None,
+            };
+        }
+        Some(Span::new(
+            self.base + node.start as usize,
+            self.base + node.end as usize,
+        ))
+    }
+
     /// The span of the first of `paths` that exists.
     pub fn first(&self, paths: &[&str]) -> Option<Span> {
         paths.iter().find_map(|p| self.get(p))
@@ -73,6 +97,14 @@ impl Positions<'_> {
             .map(|&c| self.nodes[c as usize])
             .find(|c| c.key != u32::MAX && key_is(b, c.key as usize, segment))
     }
+}
+
+/// One step of a path into a document: a member of an object by its key, or an element of an
+/// array by its index.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Step<'a> {
+    Key(&'a str),
+    Index(usize),
 }
 
 /// Whether the JSON string at `at` (its opening quote) decodes to `wanted`.
@@ -278,6 +310,31 @@ mod tests {
         assert_eq!(at("units/1"), "{}");
         assert_eq!(at("v"), "1");
         assert_eq!(at(""), text);
+    }
+
+    /// Steps find what the path string finds, and nothing on a value of the other kind.
+    #[test]
+    fn steps_find_what_paths_find() {
+        let text = r#"{"units": [ {"a": "x", "b": [1, {"c": null}], "a": 2}, {} ], "0": 3}"#;
+        let p = locate(text, 4);
+        let key = Step::Key;
+        let index = Step::Index;
+        for (steps, path) in [
+            (vec![], ""),
+            (vec![key("units"), index(0), key("a")], "units/0/a"),
+            (
+                vec![key("units"), index(0), key("b"), index(1), key("c")],
+                "units/0/b/1/c",
+            ),
+            (vec![key("units"), index(1)], "units/1"),
+            (vec![key("0")], "0"),
+        ] {
+            assert_eq!(p.find(&steps), p.get(path), "{path}");
+            assert!(p.find(&steps).is_some(), "{path}");
+        }
+        assert_eq!(p.find(&[index(0)]), None);
+        assert_eq!(p.find(&[key("units"), key("0")]), None);
+        assert_eq!(p.find(&[key("units"), index(2)]), None);
     }
 
     #[test]
