@@ -93,7 +93,11 @@ fn records(
     }
     let mut told = 0;
     loop {
-        let end = skip_value(b, i)?;
+        let end = if b[i] == b'{' {
+            skip_object(b, i)?
+        } else {
+            skip_value(b, i)?
+        };
         if end == i {
             return None;
         }
@@ -154,6 +158,31 @@ fn skip_value(b: &[u8], mut i: usize) -> Option<usize> {
             }
             c if depth == 0 && (c == b',' || is_ws(c)) => return Some(i),
             _ => i += 1,
+        }
+    }
+}
+
+/// The byte after the object whose `{` is at `i`: [`skip_value`] that stops only at quotes
+/// and braces (found by a vectorised search), for the records of a list. Brackets nest inside
+/// braces in valid JSON; in anything else serde finds the fault in the record.
+fn skip_object(b: &[u8], i: usize) -> Option<usize> {
+    let mut depth = 0usize;
+    let mut at = i;
+    loop {
+        at += memchr::memchr3(b'"', b'{', b'}', b.get(at..)?)?;
+        match b[at] {
+            b'"' => at = string_end(b, at)?,
+            b'{' => {
+                depth += 1;
+                at += 1;
+            }
+            _ => {
+                depth -= 1;
+                at += 1;
+                if depth == 0 {
+                    return Some(at);
+                }
+            }
         }
     }
 }
