@@ -298,6 +298,7 @@ fn read_chunk(
     let mut network = Network::new();
     let mut out = Written::default();
     let mut cache = crate::output::text::StateCache::default();
+    let mut positions = Positions::default();
     let mut error = None;
     for i in indexes {
         let range = records[i].clone();
@@ -309,7 +310,7 @@ fn read_chunk(
         }
         match super::convert::unit_from_record(&record, i, file, &mut network) {
             Ok(unit) => {
-                let positions = locate(text, bom + range.start);
+                positions.relocate(text, bom + range.start);
                 let places = Places {
                     shape: Shape::Subgraph,
                     positions: &positions,
@@ -530,7 +531,7 @@ fn unit_line_spans(
 }
 
 /// What a value is, for what FOON text lets it hold.
-#[derive(Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Role {
     /// An object or motion label, or a state name: a whole TAB-separated field, brackets and
     /// commas allowed (the text rules judge the rest).
@@ -541,6 +542,18 @@ enum Role {
 
 /// Why `text` cannot be written where FOON text puts it, if it cannot.
 fn unwritable(text: &str, role: Role) -> Option<&'static str> {
+    // Nearly every value: one pass over its bytes finds nothing to say. A control character
+    // is below a space, DEL, or (U+0080 to U+009F) starts with the byte 0xC2.
+    let plain = |c: u8| c >= b' ' && c != 0x7F && c != 0xC2;
+    let clear = match role {
+        Role::Label => text.bytes().all(plain),
+        Role::Inside => text
+            .bytes()
+            .all(|c| plain(c) && !matches!(c, b'[' | b']' | b'{' | b'}' | b',')),
+    };
+    if clear {
+        return None;
+    }
     if text.contains('\n') || text.contains('\r') {
         return Some("a line break");
     }
@@ -745,6 +758,34 @@ mod tests {
         match read_whole(source, FileId(0), Span::new(0, 1)) {
             Ok(Read::Units(written)) => written,
             _ => panic!("reads"),
+        }
+    }
+
+    /// The one-pass check of a value says what the full check says.
+    #[test]
+    fn a_plain_value_is_seen_in_one_pass() {
+        let full = |text: &str, role: Role| {
+            if text.contains(['\n', '\r']) {
+                Some("a line break")
+            } else if text.contains('\t') {
+                Some("a TAB")
+            } else if text.chars().any(char::is_control) {
+                Some("a control character")
+            } else if role == Role::Inside && text.contains(['[', ']', '{', '}']) {
+                Some("a bracket or brace")
+            } else if role == Role::Inside && text.contains(',') {
+                Some("a comma (it would split the ingredient in two)")
+            } else {
+                None
+            }
+        };
+        for text in [
+            "", "egg", "crème", "¢", "\u{85}", "\u{9f}", "\u{a0}", "a\u{7f}", "a\tb", "a\nb", "\r",
+            "\u{1b}", "x,y", "[pan]", "{a}", "a b", "日本", "\u{2028}",
+        ] {
+            for role in [Role::Label, Role::Inside] {
+                assert_eq!(unwritable(text, role), full(text, role), "{text:?}");
+            }
         }
     }
 

@@ -21,6 +21,9 @@ pub struct Positions<'a> {
     nodes: Vec<Node>,
     /// The children of every container, each container's contiguous.
     children: Vec<u32>,
+    /// The scan's own lists, kept for the next [`Positions::relocate`].
+    pending: Vec<u32>,
+    stack: Vec<Open>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -109,6 +112,18 @@ pub enum Step<'a> {
 
 /// Whether the JSON string at `at` (its opening quote) decodes to `wanted`.
 fn key_is(b: &[u8], at: usize, wanted: &str) -> bool {
+    // Read up to where the key and `wanted` part: before an escape, the raw bytes are the
+    // key's, so only a key that matches up to an escape needs decoding.
+    let raw = b.get(at + 1..).unwrap_or_default();
+    let w = wanted.as_bytes();
+    let same = raw.iter().zip(w).take_while(|(r, c)| r == c).count();
+    if !w[..same].contains(&b'\\') {
+        match raw.get(same) {
+            Some(b'\\') => {}
+            Some(b'"') => return same == w.len(),
+            _ => return false,
+        }
+    }
     let end = string_end(b, at);
     let Some(raw) = b.get(at + 1..end.saturating_sub(1)) else {
         return false;
@@ -123,6 +138,7 @@ fn key_is(b: &[u8], at: usize, wanted: &str) -> bool {
 }
 
 /// A container being read.
+#[derive(Debug)]
 struct Open {
     node: u32,
     /// Where its children start in the pending list.
@@ -132,12 +148,40 @@ struct Open {
 /// Scans `text` (valid JSON; anything else gives partial positions, never a panic) whose first
 /// byte is at `base` in its source.
 pub fn locate(text: &str, base: usize) -> Positions<'_> {
-    let b = text.as_bytes();
-    let mut nodes: Vec<Node> = Vec::new();
-    let mut children: Vec<u32> = Vec::new();
-    // The children of the open containers, innermost last.
-    let mut pending: Vec<u32> = Vec::new();
-    let mut stack: Vec<Open> = Vec::new();
+    let mut positions = Positions::default();
+    positions.relocate(text, base);
+    positions
+}
+
+impl<'a> Positions<'a> {
+    /// [`locate`] into these positions, their lists reused: a million small records are
+    /// positioned one after the other without allocating for each.
+    pub fn relocate(&mut self, text: &'a str, base: usize) {
+        self.text = text;
+        self.base = base;
+        self.nodes.clear();
+        self.children.clear();
+        self.pending.clear();
+        self.stack.clear();
+        scan(
+            text.as_bytes(),
+            &mut self.nodes,
+            &mut self.children,
+            &mut self.pending,
+            &mut self.stack,
+        );
+    }
+}
+
+/// The scan of [`locate`]. `pending` holds the children of the open containers, innermost
+/// last.
+fn scan(
+    b: &[u8],
+    nodes: &mut Vec<Node>,
+    children: &mut Vec<u32>,
+    pending: &mut Vec<u32>,
+    stack: &mut Vec<Open>,
+) {
     let mut i = 0;
     // The key of the value about to be read (u32::MAX: none).
     let mut key = u32::MAX;
@@ -164,7 +208,7 @@ pub fn locate(text: &str, base: usize) -> Positions<'_> {
         match c {
             b'{' | b'[' => {
                 // The end is set when it closes.
-                let node = add(&mut nodes, &mut pending, i, i + 1, key);
+                let node = add(nodes, pending, i, i + 1, key);
                 stack.push(Open {
                     node,
                     pending: pending.len(),
@@ -189,7 +233,7 @@ pub fn locate(text: &str, base: usize) -> Positions<'_> {
             b'"' => {
                 let start = i;
                 i = string_end(b, i);
-                add(&mut nodes, &mut pending, start, i, key);
+                add(nodes, pending, start, i, key);
             }
             _ => {
                 let start = i;
@@ -199,7 +243,7 @@ pub fn locate(text: &str, base: usize) -> Positions<'_> {
                 {
                     i += 1;
                 }
-                add(&mut nodes, &mut pending, start, i, key);
+                add(nodes, pending, start, i, key);
             }
         }
         // After a value: the next member, or the end of one or more containers.
@@ -252,23 +296,20 @@ pub fn locate(text: &str, base: usize) -> Positions<'_> {
         n.first = first;
         n.count = children.len() as u32 - first;
     }
-    Positions {
-        text,
-        base,
-        nodes,
-        children,
-    }
 }
 
 /// The byte after the string that starts at `i`.
 fn string_end(b: &[u8], mut i: usize) -> usize {
     i += 1;
-    while let Some(&c) = b.get(i) {
-        match c {
-            b'\\' => i += 2,
-            b'"' => return i + 1,
-            _ => i += 1,
+    while let Some(at) = b
+        .get(i..)
+        .and_then(|rest| memchr::memchr2(b'"', b'\\', rest))
+    {
+        i += at;
+        if b[i] == b'"' {
+            return i + 1;
         }
+        i += 2;
     }
     b.len()
 }
@@ -310,6 +351,21 @@ mod tests {
         assert_eq!(at("units/1"), "{}");
         assert_eq!(at("v"), "1");
         assert_eq!(at(""), text);
+    }
+
+    /// A key is compared as it decodes: escapes included, a longer or shorter key not.
+    #[test]
+    fn keys_are_compared_as_they_decode() {
+        let text = r#"{"label": 1, "l\u0061bel": 2, "lab": 3, "labels": 4, "a\"b": 5, "": 6}"#;
+        let p = locate(text, 0);
+        let at = |key: &str| p.get(key).map(|s| &text[s.range()]);
+        assert_eq!(at("label"), Some("2"));
+        assert_eq!(at("lab"), Some("3"));
+        assert_eq!(at("labels"), Some("4"));
+        assert_eq!(at("labe"), None);
+        assert_eq!(at("a\"b"), Some("5"));
+        assert_eq!(at("a"), None);
+        assert_eq!(at("x"), None);
     }
 
     /// Steps find what the path string finds, and nothing on a value of the other kind.
