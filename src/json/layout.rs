@@ -123,7 +123,7 @@ fn is_ws(c: u8) -> bool {
     matches!(c, b' ' | b'\t' | b'\n' | b'\r')
 }
 
-fn skip_ws(b: &[u8], mut i: usize) -> usize {
+pub(super) fn skip_ws(b: &[u8], mut i: usize) -> usize {
     while b.get(i).copied().is_some_and(is_ws) {
         i += 1;
     }
@@ -132,7 +132,7 @@ fn skip_ws(b: &[u8], mut i: usize) -> usize {
 
 /// The byte after the value that starts at `i`: a string, a container with all it holds, or
 /// anything else up to the next comma, bracket or whitespace. `None` when the text ends first.
-fn skip_value(b: &[u8], mut i: usize) -> Option<usize> {
+pub(super) fn skip_value(b: &[u8], mut i: usize) -> Option<usize> {
     let mut depth = 0usize;
     loop {
         match *b.get(i)? {
@@ -188,7 +188,7 @@ fn skip_object(b: &[u8], i: usize) -> Option<usize> {
 }
 
 /// The byte after the string whose opening quote is at `i`; `None` if it never closes.
-fn string_end(b: &[u8], i: usize) -> Option<usize> {
+pub(super) fn string_end(b: &[u8], i: usize) -> Option<usize> {
     let mut at = i + 1;
     loop {
         at += memchr::memchr2(b'"', b'\\', b.get(at..)?)?;

@@ -12,6 +12,7 @@
 //! Linear in the document: one serde pass, one position pass, the text rules' own cost.
 
 use super::positions::{Positions, Step, locate};
+use super::unit_places::{ObjectPlaces, UnitPlaces};
 use super::{JsonContent, Shape};
 use crate::diagnostic::Diagnostic;
 use crate::lint::vocabulary::Vocabulary;
@@ -179,6 +180,7 @@ fn read_whole(source: &Source, file: FileId, fallback: Span) -> Result<Read, Dia
         positions: &positions,
         fallback,
         local: false,
+        unit: None,
     };
     let mut all = Written::default();
     // Chunks of units written on all cores, a few per core at a time (so that only those are
@@ -299,6 +301,7 @@ fn read_chunk(
     let mut out = Written::default();
     let mut cache = crate::output::text::StateCache::default();
     let mut positions = Positions::default();
+    let mut unit_places = UnitPlaces::default();
     let mut error = None;
     for i in indexes {
         let range = records[i].clone();
@@ -310,12 +313,16 @@ fn read_chunk(
         }
         match super::convert::unit_from_record(&record, i, file, &mut network) {
             Ok(unit) => {
-                positions.relocate(text, bom + range.start);
+                let walked = unit_places.scan(text, bom + range.start);
+                if !walked {
+                    positions.relocate(text, bom + range.start);
+                }
                 let places = Places {
                     shape: Shape::Subgraph,
                     positions: &positions,
                     fallback,
                     local: true,
+                    unit: walked.then_some(&unit_places),
                 };
                 write_unit(&mut out, &unit, i, &network, &places, file, &mut cache);
                 out.count_line(source);
@@ -407,6 +414,8 @@ struct Places<'a> {
     /// Whether `positions` are of one unit record (its root is the record), not of the
     /// whole document.
     local: bool,
+    /// The places of that one record, found without a tree (`positions` is then not read).
+    unit: Option<&'a UnitPlaces>,
 }
 
 /// A path inside a unit's record, as steps (no string is built for a lookup: a million units
@@ -446,7 +455,16 @@ impl Places<'_> {
 
     /// Unit `i`'s whole record.
     fn record(&self, i: usize) -> Span {
+        if let Some(unit) = self.unit {
+            return unit.record;
+        }
         self.find(i, &[&[]])
+    }
+
+    /// The places of object `j` of one side of the record, when they were found by walking it.
+    fn walked(&self, input: bool, j: usize) -> Option<Option<&ObjectPlaces>> {
+        let unit = self.unit?;
+        Some(if input { &unit.inputs } else { &unit.outputs }.get(j))
     }
 
     /// The opening `{` of unit `i`'s record.
@@ -466,6 +484,9 @@ impl Places<'_> {
 
     /// The label of an object record.
     fn object_label(&self, i: usize, input: bool, j: usize) -> Span {
+        if let Some(object) = self.walked(input, j) {
+            return object.map_or(self.fallback, |o| o.label.unwrap_or(o.record));
+        }
         let (side, j) = (self.side(input), Step::Index(j));
         self.find(
             i,
@@ -479,11 +500,17 @@ impl Places<'_> {
 
     /// The opening `{` of an object record: its states, ingredients and flags.
     fn object(&self, i: usize, input: bool, j: usize) -> Span {
-        let s = self.find(i, &[&[self.side(input), Step::Index(j)]]);
+        let s = match self.walked(input, j) {
+            Some(object) => object.map_or(self.fallback, |o| o.record),
+            None => self.find(i, &[&[self.side(input), Step::Index(j)]]),
+        };
         Span::new(s.start as usize, s.start as usize + 1)
     }
 
     fn motion(&self, i: usize) -> Span {
+        if let Some(unit) = self.unit {
+            return unit.motion_label.or(unit.motion).unwrap_or(unit.record);
+        }
         self.find(
             i,
             &[
@@ -497,6 +524,9 @@ impl Places<'_> {
     }
 
     fn motion_record(&self, i: usize) -> Span {
+        if let Some(unit) = self.unit {
+            return unit.motion.unwrap_or(unit.record);
+        }
         self.find(
             i,
             &[&[Step::Key("motion")], &[Step::Key("motion_node")], &[]],
@@ -743,6 +773,13 @@ mod tests {
             .map(|i| {
                 // States whose symbols are first read in one order and later in the other.
                 let (a, b) = if i % 3 == 0 { ("z", "a") } else { ("a", "z") };
+                if i % 7 == 5 {
+                    // Members in another order, keys with escapes, a nested list in a
+                    // member the places skip.
+                    return format!(
+                        r#"{{"motion": {{"times": [[1, 2]], "l\u0061bel": "cut"}}, "sources": [{{"line": 3, "file": "x{{]\"y"}}], "outputs": [{{"states": [{{"name": "chopped"}}], "label": "thing {i}"}}, {{"moves": false, "l\u0061bel": "board"}}], "\u0069nputs" : [ {{ "states": [], "label" : "thing {i}" }} ]}}"#
+                    );
+                }
                 format!(
                     r#"{{"inputs": [{{"label": "thing {i}", "moves": true, "states": [{{"name": "{a}"}}, {{"name": "{b}"}}, {{"name": "contains", "ingredients": ["{b}", "{a}"]}}]}}], "motion": {{"label": "cut"}}, "outputs": [{{"label": "thing {i}", "states": [{{"name": "chopped"}}]}}]}}"#
                 )
@@ -810,7 +847,8 @@ mod tests {
             .replace("\"name\": \"z\"", "\"name\": \"z\\ty\"");
         let source = Source::new("d.json", tabbed);
         let expected = whole(&source);
-        assert_eq!(expected.diagnostics.len(), 600);
+        let plain = (0..300).filter(|i| i % 7 != 5).count();
+        assert_eq!(expected.diagnostics.len(), 2 * plain);
         match read_in_chunks(&source, FileId(0), 1, Span::new(0, 1)) {
             Some(Ok(written)) => assert!(written == expected),
             other => panic!("{other:?}"),

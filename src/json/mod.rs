@@ -8,6 +8,7 @@ pub mod objects;
 pub mod positions;
 mod probe;
 pub mod records;
+mod unit_places;
 
 pub use convert::{document_from_units, object_from_record, unit_record, units_from_document};
 pub use records::*;

@@ -111,7 +111,7 @@ pub enum Step<'a> {
 }
 
 /// Whether the JSON string at `at` (its opening quote) decodes to `wanted`.
-fn key_is(b: &[u8], at: usize, wanted: &str) -> bool {
+pub(super) fn key_is(b: &[u8], at: usize, wanted: &str) -> bool {
     // Read up to where the key and `wanted` part: before an escape, the raw bytes are the
     // key's, so only a key that matches up to an escape needs decoding.
     let raw = b.get(at + 1..).unwrap_or_default();

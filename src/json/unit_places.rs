@@ -1,0 +1,148 @@
+//! The few places of a foon subgraph unit record that the lines of its text stand for: each
+//! object's `{` and label, the motion's record and label, the record itself. A merged network
+//! has a million records, and a tree of every value of each ([`super::positions`]) cost a
+//! fifth of reading one; these are found by one walk that skips every other value whole.
+//!
+//! The walk reads a record serde has already read (valid JSON of the unit schema: each key
+//! once), so it finds what the tree finds; when the record is not what it expects it says so,
+//! and the caller uses the tree.
+
+use super::layout::{skip_value, skip_ws, string_end};
+use super::positions::key_is;
+use crate::source::Span;
+
+/// The places of one unit record, in its source's offsets.
+#[derive(Debug, Default)]
+pub struct UnitPlaces {
+    /// The whole record.
+    pub record: Span,
+    pub inputs: Vec<ObjectPlaces>,
+    pub outputs: Vec<ObjectPlaces>,
+    /// The `motion` record, and its `label`.
+    pub motion: Option<Span>,
+    pub motion_label: Option<Span>,
+}
+
+/// An object record's places.
+#[derive(Debug, Clone, Copy)]
+pub struct ObjectPlaces {
+    /// The whole object record.
+    pub record: Span,
+    /// Its `label` value (quotes included).
+    pub label: Option<Span>,
+}
+
+impl UnitPlaces {
+    /// Finds the places of `text`, one unit record whose first byte is at `base` in its
+    /// source; `false` (and places not to be used) when it is not an object of the expected
+    /// members.
+    pub fn scan(&mut self, text: &str, base: usize) -> bool {
+        self.inputs.clear();
+        self.outputs.clear();
+        self.motion = None;
+        self.motion_label = None;
+        self.walk(text.as_bytes(), base).is_some()
+    }
+
+    fn walk(&mut self, b: &[u8], base: usize) -> Option<()> {
+        let span = |start: usize, end: usize| Span::new(base + start, base + end);
+        let start = skip_ws(b, 0);
+        let end = members(b, start, |b, key, value| {
+            if key_is(b, key, "inputs") || key_is(b, key, "outputs") {
+                let objects = if key_is(b, key, "inputs") {
+                    &mut self.inputs
+                } else {
+                    &mut self.outputs
+                };
+                elements(b, value, |b, object| {
+                    let mut label = None;
+                    let end = members(b, object, |b, key, value| {
+                        let end = skip_value(b, value)?;
+                        if key_is(b, key, "label") {
+                            label = Some(span(value, end));
+                        }
+                        Some(end)
+                    })?;
+                    objects.push(ObjectPlaces {
+                        record: span(object, end),
+                        label,
+                    });
+                    Some(end)
+                })
+            } else if key_is(b, key, "motion") {
+                let mut label = None;
+                let end = members(b, value, |b, key, value| {
+                    let end = skip_value(b, value)?;
+                    if key_is(b, key, "label") {
+                        label = Some(span(value, end));
+                    }
+                    Some(end)
+                })?;
+                self.motion = Some(span(value, end));
+                self.motion_label = label;
+                Some(end)
+            } else {
+                skip_value(b, value)
+            }
+        })?;
+        self.record = span(start, end);
+        Some(())
+    }
+}
+
+/// Walks the object whose `{` is at `i`: `member` is given each member's key (the index of its
+/// opening quote) and value (its first byte) and returns the byte after the value. Returns
+/// the byte after the object's `}`.
+fn members(
+    b: &[u8],
+    i: usize,
+    mut member: impl FnMut(&[u8], usize, usize) -> Option<usize>,
+) -> Option<usize> {
+    if b.get(i) != Some(&b'{') {
+        return None;
+    }
+    let mut i = skip_ws(b, i + 1);
+    if b.get(i) == Some(&b'}') {
+        return Some(i + 1);
+    }
+    loop {
+        if b.get(i) != Some(&b'"') {
+            return None;
+        }
+        let key = i;
+        i = skip_ws(b, string_end(b, i)?);
+        if b.get(i) != Some(&b':') {
+            return None;
+        }
+        i = skip_ws(b, member(b, key, skip_ws(b, i + 1))?);
+        match b.get(i)? {
+            b',' => i = skip_ws(b, i + 1),
+            b'}' => return Some(i + 1),
+            _ => return None,
+        }
+    }
+}
+
+/// Walks the list whose `[` is at `i`, giving `element` each element's first byte; returns the
+/// byte after the `]`.
+fn elements(
+    b: &[u8],
+    i: usize,
+    mut element: impl FnMut(&[u8], usize) -> Option<usize>,
+) -> Option<usize> {
+    if b.get(i) != Some(&b'[') {
+        return None;
+    }
+    let mut i = skip_ws(b, i + 1);
+    if b.get(i) == Some(&b']') {
+        return Some(i + 1);
+    }
+    loop {
+        i = skip_ws(b, element(b, i)?);
+        match b.get(i)? {
+            b',' => i = skip_ws(b, i + 1),
+            b']' => return Some(i + 1),
+            _ => return None,
+        }
+    }
+}
