@@ -93,11 +93,7 @@ fn records(
     }
     let mut told = 0;
     loop {
-        let end = if b[i] == b'{' {
-            skip_object(b, i)?
-        } else {
-            skip_value(b, i)?
-        };
+        let end = skip_value(b, i)?;
         if end == i {
             return None;
         }
@@ -132,47 +128,35 @@ pub(super) fn skip_ws(b: &[u8], mut i: usize) -> usize {
 
 /// The byte after the value that starts at `i`: a string, a container with all it holds, or
 /// anything else up to the next comma, bracket or whitespace. `None` when the text ends first.
-pub(super) fn skip_value(b: &[u8], mut i: usize) -> Option<usize> {
-    let mut depth = 0usize;
-    loop {
-        match *b.get(i)? {
-            b'"' => {
-                i = string_end(b, i)?;
-                if depth == 0 {
-                    return Some(i);
-                }
-            }
-            b'{' | b'[' => {
-                depth += 1;
+pub(super) fn skip_value(b: &[u8], i: usize) -> Option<usize> {
+    match *b.get(i)? {
+        b'"' => string_end(b, i),
+        b'{' => skip_container(b, i, b'{', b'}'),
+        b'[' => skip_container(b, i, b'[', b']'),
+        _ => {
+            let mut i = i;
+            while b
+                .get(i)
+                .is_some_and(|&c| !matches!(c, b',' | b']' | b'}') && !is_ws(c))
+            {
                 i += 1;
             }
-            b'}' | b']' => {
-                if depth == 0 {
-                    return Some(i);
-                }
-                depth -= 1;
-                i += 1;
-                if depth == 0 {
-                    return Some(i);
-                }
-            }
-            c if depth == 0 && (c == b',' || is_ws(c)) => return Some(i),
-            _ => i += 1,
+            Some(i)
         }
     }
 }
 
-/// The byte after the object whose `{` is at `i`: [`skip_value`] that stops only at quotes
-/// and braces (found by a vectorised search), for the records of a list. Brackets nest inside
-/// braces in valid JSON; in anything else serde finds the fault in the record.
-fn skip_object(b: &[u8], i: usize) -> Option<usize> {
+/// The byte after the container whose `open` is at `i`, found by a vectorised search for
+/// quotes and its own kind of bracket only: the other kind nests inside it in valid JSON, and
+/// in anything else serde finds the fault in the record.
+fn skip_container(b: &[u8], i: usize, open: u8, close: u8) -> Option<usize> {
     let mut depth = 0usize;
     let mut at = i;
     loop {
-        at += memchr::memchr3(b'"', b'{', b'}', b.get(at..)?)?;
+        at += memchr::memchr3(b'"', open, close, b.get(at..)?)?;
         match b[at] {
             b'"' => at = string_end(b, at)?,
-            b'{' => {
+            c if c == open => {
                 depth += 1;
                 at += 1;
             }
