@@ -9,7 +9,12 @@
 //! value; a category without a moves flag) is an error of its own (F804), and its unit is not written as text: the text
 //! would say something else than the JSON does.
 //!
-//! Linear in the document: one serde pass, one position pass, the text rules' own cost.
+//! A subgraph document larger than a part is read in chunks of its unit records on all cores
+//! ([`super::layout`] finds them; [`super::unit_places`] finds the places a record's lines stand
+//! for); a smaller one, or one that does not read, whole.
+//!
+//! Linear in the document: one scan for the records, one serde pass and one walk per record,
+//! the text rules' own cost.
 
 use super::positions::{Positions, Step, locate};
 use super::unit_places::{ObjectPlaces, UnitPlaces};
