@@ -31,48 +31,37 @@ pub struct UnitsLayout {
 /// megabytes at a time, so that a mapped text's pages can be handed back as the scan goes.
 pub fn layout(body: &str, scanned: &mut dyn FnMut(Range<usize>)) -> Option<UnitsLayout> {
     let b = body.as_bytes();
-    let mut i = skip_ws(b, 0);
-    if b.get(i) != Some(&b'{') {
-        return None;
-    }
-    i += 1;
     // The list's `[` and `]`, and its records.
     let mut list: Option<(usize, usize, Vec<Range<usize>>)> = None;
-    loop {
-        i = skip_ws(b, i);
-        match b.get(i)? {
-            b'}' => break,
-            b'"' => {}
-            _ => return None,
-        }
-        let key_end = string_end(b, i)?;
-        let key = &b[i + 1..key_end - 1];
+    members(b, skip_ws(b, 0), |b, key, value| {
+        let key = &b[key + 1..string_end(b, key)? - 1];
         if key.contains(&b'\\') {
             return None;
         }
-        i = skip_ws(b, key_end);
-        if b.get(i) != Some(&b':') {
+        if key != b"units" {
+            return skip_value(b, value);
+        }
+        // A second `units` is serde's to report.
+        if list.is_some() {
             return None;
         }
-        i = skip_ws(b, i + 1);
-        if key == b"units" {
-            // A second `units` is serde's to report.
-            if list.is_some() || b.get(i) != Some(&b'[') {
+        let mut units = Vec::new();
+        let mut told = 0;
+        let end = elements(b, value, |b, record| {
+            let end = skip_value(b, record)?;
+            if end == record {
                 return None;
             }
-            let (units, close) = records(b, i + 1, scanned)?;
-            list = Some((i, close, units));
-            i = close + 1;
-        } else {
-            i = skip_value(b, i)?;
-        }
-        i = skip_ws(b, i);
-        match b.get(i)? {
-            b',' => i += 1,
-            b'}' => break,
-            _ => return None,
-        }
-    }
+            units.push(record..end);
+            if end - told >= SCANNED_BYTES {
+                scanned(told..end);
+                told = end;
+            }
+            Some(end)
+        })?;
+        list = Some((value, end - 1, units));
+        Some(end)
+    })?;
     let (open, close, units) = list?;
     let mut skeleton = String::with_capacity(open + 1 + body.len() - close);
     skeleton.push_str(&body[..=open]);
@@ -80,32 +69,58 @@ pub fn layout(body: &str, scanned: &mut dyn FnMut(Range<usize>)) -> Option<Units
     Some(UnitsLayout { units, skeleton })
 }
 
-/// The values of a list whose `[` is just before `i`, and where its `]` is.
-fn records(
+/// Walks the object whose `{` is at `i`: `member` is given each member's key (the index of its
+/// opening quote) and value (its first byte) and returns the byte after the value. Returns
+/// the byte after the object's `}`.
+pub(super) fn members(
     b: &[u8],
     i: usize,
-    scanned: &mut dyn FnMut(Range<usize>),
-) -> Option<(Vec<Range<usize>>, usize)> {
-    let mut units = Vec::new();
-    let mut i = skip_ws(b, i);
-    if b.get(i) == Some(&b']') {
-        return Some((units, i));
+    mut member: impl FnMut(&[u8], usize, usize) -> Option<usize>,
+) -> Option<usize> {
+    if b.get(i) != Some(&b'{') {
+        return None;
     }
-    let mut told = 0;
+    let mut i = skip_ws(b, i + 1);
+    if b.get(i) == Some(&b'}') {
+        return Some(i + 1);
+    }
     loop {
-        let end = skip_value(b, i)?;
-        if end == i {
+        if b.get(i) != Some(&b'"') {
             return None;
         }
-        units.push(i..end);
-        if end - told >= SCANNED_BYTES {
-            scanned(told..end);
-            told = end;
+        let key = i;
+        i = skip_ws(b, string_end(b, i)?);
+        if b.get(i) != Some(&b':') {
+            return None;
         }
-        i = skip_ws(b, end);
+        i = skip_ws(b, member(b, key, skip_ws(b, i + 1))?);
         match b.get(i)? {
             b',' => i = skip_ws(b, i + 1),
-            b']' => return Some((units, i)),
+            b'}' => return Some(i + 1),
+            _ => return None,
+        }
+    }
+}
+
+/// Walks the list whose `[` is at `i`, giving `element` each element's first byte; returns the
+/// byte after the `]`.
+pub(super) fn elements(
+    b: &[u8],
+    i: usize,
+    mut element: impl FnMut(&[u8], usize) -> Option<usize>,
+) -> Option<usize> {
+    if b.get(i) != Some(&b'[') {
+        return None;
+    }
+    let mut i = skip_ws(b, i + 1);
+    if b.get(i) == Some(&b']') {
+        return Some(i + 1);
+    }
+    loop {
+        i = skip_ws(b, element(b, i)?);
+        match b.get(i)? {
+            b',' => i = skip_ws(b, i + 1),
+            b']' => return Some(i + 1),
             _ => return None,
         }
     }

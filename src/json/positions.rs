@@ -298,20 +298,9 @@ fn scan(
     }
 }
 
-/// The byte after the string that starts at `i`.
-fn string_end(b: &[u8], mut i: usize) -> usize {
-    i += 1;
-    while let Some(at) = b
-        .get(i..)
-        .and_then(|rest| memchr::memchr2(b'"', b'\\', rest))
-    {
-        i += at;
-        if b[i] == b'"' {
-            return i + 1;
-        }
-        i += 2;
-    }
-    b.len()
+/// The byte after the string that starts at `i` (the end of the text if it never closes).
+fn string_end(b: &[u8], i: usize) -> usize {
+    super::layout::string_end(b, i).unwrap_or(b.len())
 }
 
 /// Reads `"key"` and the `:` after it, returning where the key's quote is; `i` ends at the

@@ -7,7 +7,7 @@
 //! once), so it finds what the tree finds; when the record is not what it expects it says so,
 //! and the caller uses the tree.
 
-use super::layout::{skip_value, skip_ws, string_end};
+use super::layout::{elements, members, skip_value, skip_ws};
 use super::positions::key_is;
 use crate::source::Span;
 
@@ -87,62 +87,5 @@ impl UnitPlaces {
         })?;
         self.record = span(start, end);
         Some(())
-    }
-}
-
-/// Walks the object whose `{` is at `i`: `member` is given each member's key (the index of its
-/// opening quote) and value (its first byte) and returns the byte after the value. Returns
-/// the byte after the object's `}`.
-fn members(
-    b: &[u8],
-    i: usize,
-    mut member: impl FnMut(&[u8], usize, usize) -> Option<usize>,
-) -> Option<usize> {
-    if b.get(i) != Some(&b'{') {
-        return None;
-    }
-    let mut i = skip_ws(b, i + 1);
-    if b.get(i) == Some(&b'}') {
-        return Some(i + 1);
-    }
-    loop {
-        if b.get(i) != Some(&b'"') {
-            return None;
-        }
-        let key = i;
-        i = skip_ws(b, string_end(b, i)?);
-        if b.get(i) != Some(&b':') {
-            return None;
-        }
-        i = skip_ws(b, member(b, key, skip_ws(b, i + 1))?);
-        match b.get(i)? {
-            b',' => i = skip_ws(b, i + 1),
-            b'}' => return Some(i + 1),
-            _ => return None,
-        }
-    }
-}
-
-/// Walks the list whose `[` is at `i`, giving `element` each element's first byte; returns the
-/// byte after the `]`.
-fn elements(
-    b: &[u8],
-    i: usize,
-    mut element: impl FnMut(&[u8], usize) -> Option<usize>,
-) -> Option<usize> {
-    if b.get(i) != Some(&b'[') {
-        return None;
-    }
-    let mut i = skip_ws(b, i + 1);
-    if b.get(i) == Some(&b']') {
-        return Some(i + 1);
-    }
-    loop {
-        i = skip_ws(b, element(b, i)?);
-        match b.get(i)? {
-            b',' => i = skip_ws(b, i + 1),
-            b']' => return Some(i + 1),
-            _ => return None,
-        }
     }
 }

@@ -66,12 +66,9 @@ impl SourceText {
         // a gigabyte file is not all in memory before a command reads it.
         let mut start = 0;
         while start < map.len() {
-            // A window ends before a character's first byte (at most three continuation
-            // bytes follow one), so the windows are UTF-8 when the whole is.
-            let mut stop = map.len().min(start + CHECK_WINDOW);
-            while stop < map.len().min(start + CHECK_WINDOW + 4) && map[stop] & 0xC0 == 0x80 {
-                stop += 1;
-            }
+            // A window ends before a character's first byte, so the windows are UTF-8 when
+            // the whole is.
+            let stop = char_cut(&map, map.len().min(start + CHECK_WINDOW));
             if !is_utf8(&map[start..stop]) {
                 return Err(map);
             }
@@ -151,21 +148,27 @@ fn page_size() -> usize {
     usize::try_from(size).unwrap_or(4096).max(1)
 }
 
-/// Whether `bytes` are UTF-8, checked on all cores in pieces cut before a byte that starts a
-/// character (a piece then is UTF-8 exactly when its part of the whole is).
 /// The bytes of a mapping checked to be UTF-8 before their pages are handed back.
 const CHECK_WINDOW: usize = 32 << 20;
 
+/// Where to cut `bytes` at or just after `at` (before its end): before the first byte that
+/// starts a character, of the next four (at most three continuation bytes follow a
+/// character's first byte; past them the bytes are not UTF-8 wherever the cut falls).
+fn char_cut(bytes: &[u8], at: usize) -> usize {
+    (at..bytes.len().min(at + 4))
+        .find(|&i| bytes[i] & 0xC0 != 0x80)
+        .unwrap_or(at)
+}
+
+/// Whether `bytes` are UTF-8, checked on all cores in pieces cut before a byte that starts a
+/// character (a piece then is UTF-8 exactly when its part of the whole is).
 fn is_utf8(bytes: &[u8]) -> bool {
     use rayon::prelude::*;
     const PIECE: usize = 4 << 20;
     let mut cuts = vec![0];
     let mut at = PIECE;
     while at < bytes.len() {
-        // At most three continuation bytes follow a character's first byte.
-        let start = (at..bytes.len().min(at + 4))
-            .find(|&i| bytes[i] & 0xC0 != 0x80)
-            .unwrap_or(at);
+        let start = char_cut(bytes, at);
         cuts.push(start);
         at = start + PIECE;
     }
