@@ -2,13 +2,16 @@
 //! in parallel, and absorb the results one by one in order, so their output does not depend on
 //! threads.
 
-use rayon::prelude::*;
 use std::ops::ControlFlow;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Condvar, Mutex, PoisonError, mpsc};
 
-/// Maps `items` on all cores, a batch of a few items per thread at a time, and hands each result
-/// to `absorb`, on the calling thread, in the order of `items`. A batch is absorbed while the
-/// next is mapped, so only two batches of results are alive at once: a 1 GB file in 1 MB parts
-/// never has all its parts' syntax trees and models in memory.
+/// Maps `items` on all cores and hands each result to `absorb`, on the calling thread, in the
+/// order of `items`. At most a few results per core are mapped ahead of the one being absorbed,
+/// so only those are alive at once: a 1 GB file in 1 MB parts never has all its parts' syntax
+/// trees and models in memory. A core takes the next item as soon as it is done with one (no
+/// batch waits for its slowest item), and the results are absorbed while the next are mapped.
 pub fn map_in_order<T, R>(items: &[T], map: impl Fn(&T) -> R + Sync, mut absorb: impl FnMut(R))
 where
     T: Sync,
@@ -20,8 +23,13 @@ where
     });
 }
 
-/// [`map_in_order`] until `absorb` breaks: no item after the batch being mapped then is mapped,
-/// and no result after the one that broke is absorbed (a merge whose output failed stops).
+/// [`map_in_order`] until `absorb` breaks: no item after those being mapped then is mapped, and
+/// no result after the one that broke is absorbed (a merge whose output failed stops).
+///
+/// The items are mapped on threads of their own, not on rayon's pool: `absorb` or the caller
+/// may be running inside a rayon task, and a pool thread that waits for room in the window
+/// would starve the pool. A panic while mapping is passed on as it is, once every thread has
+/// stopped.
 pub fn map_in_order_until<T, R>(
     items: &[T],
     map: impl Fn(&T) -> R + Sync,
@@ -30,26 +38,120 @@ pub fn map_in_order_until<T, R>(
     T: Sync,
     R: Send,
 {
-    let batch = 4 * rayon::current_num_threads().max(1);
-    let mut pending: Vec<R> = Vec::new();
-    for part in items.chunks(batch).map(Some).chain(std::iter::once(None)) {
-        let ready = std::mem::take(&mut pending);
-        let map = &map;
-        let (next, flow) = std::thread::scope(|scope| {
-            let next = scope.spawn(move || {
-                part.map_or_else(Vec::new, |part| part.par_iter().map(map).collect())
-            });
-            let flow = ready.into_iter().try_for_each(&mut absorb);
-            // A panic while mapping is a bug: passed on as it is.
-            let next = next
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (next, flow)
-        });
-        if flow.is_break() {
-            return;
+    let threads = rayon::current_num_threads().max(1);
+    if items.len() <= 1 || threads == 1 {
+        for item in items {
+            if absorb(map(item)).is_break() {
+                return;
+            }
         }
-        pending = next;
+        return;
+    }
+    let window = ahead(threads);
+    let state = Window::default();
+    let next = AtomicUsize::new(0);
+    let (send, receive) = mpsc::channel::<(usize, std::thread::Result<R>)>();
+    std::thread::scope(|scope| {
+        for _ in 0..threads.min(items.len()) {
+            let (send, map, state, next) = (send.clone(), &map, &state, &next);
+            scope.spawn(move || {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    if i >= items.len() || !state.wait_for_room(i, window) {
+                        return;
+                    }
+                    let result = catch_unwind(AssertUnwindSafe(|| map(&items[i])));
+                    let failed = result.is_err();
+                    if send.send((i, result)).is_err() || failed {
+                        return;
+                    }
+                }
+            });
+        }
+        drop(send);
+        // Stops the threads however this thread leaves the scope (a break, or a panic in
+        // `absorb`): otherwise they would wait for room forever, and the scope with them.
+        let _stop = StopOnDrop(&state);
+        // Result `i` waits in `slots[i % window]`: a thread maps `i` only once `i - window`
+        // is absorbed, so the slot is free.
+        let mut slots: Vec<Option<R>> = (0..window).map(|_| None).collect();
+        for j in 0..items.len() {
+            while slots[j % window].is_none() {
+                let (i, result) = receive
+                    .recv()
+                    .expect("a mapping thread ended before its result was sent");
+                match result {
+                    Ok(r) => slots[i % window] = Some(r),
+                    // A panic while mapping is a bug: passed on as it is.
+                    Err(panic) => {
+                        state.stop();
+                        std::panic::resume_unwind(panic)
+                    }
+                }
+            }
+            let r = slots[j % window].take().expect("just filled");
+            if absorb(r).is_break() {
+                return;
+            }
+            state.absorbed(j + 1);
+        }
+    });
+}
+
+/// How many items may be mapped ahead of the one being absorbed, for `threads` threads: enough
+/// that a thread seldom waits for an item that is slow to absorb, few enough that the
+/// results alive at once stay a few per thread.
+fn ahead(threads: usize) -> usize {
+    4 * threads
+}
+
+/// How far absorbing has come, which bounds how far mapping may go.
+#[derive(Default)]
+struct Window {
+    progress: Mutex<Progress>,
+    changed: Condvar,
+}
+
+#[derive(Default)]
+struct Progress {
+    absorbed: usize,
+    stopped: bool,
+}
+
+impl Window {
+    /// Waits until item `i` may be mapped; `false` if the run stopped.
+    fn wait_for_room(&self, i: usize, window: usize) -> bool {
+        let mut progress = self.lock();
+        while !progress.stopped && i >= progress.absorbed + window {
+            progress = self
+                .changed
+                .wait(progress)
+                .unwrap_or_else(PoisonError::into_inner);
+        }
+        !progress.stopped
+    }
+
+    fn absorbed(&self, count: usize) {
+        self.lock().absorbed = count;
+        self.changed.notify_all();
+    }
+
+    fn stop(&self) {
+        self.lock().stopped = true;
+        self.changed.notify_all();
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, Progress> {
+        // Nothing panics while holding the lock; a poisoned one is still consistent.
+        self.progress.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
+struct StopOnDrop<'a>(&'a Window);
+
+impl Drop for StopOnDrop<'_> {
+    fn drop(&mut self) {
+        self.0.stop();
     }
 }
 
@@ -61,6 +163,54 @@ mod tests {
         let mut seen = Vec::new();
         super::map_in_order(&items, |&i| i * 2, |r| seen.push(r));
         assert_eq!(seen, items.iter().map(|i| i * 2).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn slow_items_do_not_change_the_order() {
+        // Every seventh item is slow: the threads overtake each other, the absorbing does not.
+        let items: Vec<u64> = (0..200).collect();
+        let mut seen = Vec::new();
+        super::map_in_order(
+            &items,
+            |&i| {
+                if i % 7 == 0 {
+                    std::thread::sleep(std::time::Duration::from_millis(2));
+                }
+                i
+            },
+            |r| seen.push(r),
+        );
+        assert_eq!(seen, items);
+    }
+
+    #[test]
+    fn a_panic_while_mapping_is_passed_on() {
+        let items: Vec<usize> = (0..100).collect();
+        let caught = std::panic::catch_unwind(|| {
+            super::map_in_order(
+                &items,
+                |&i| {
+                    assert!(i != 37, "item {i}");
+                    i
+                },
+                |_| {},
+            )
+        });
+        let panic = caught.expect_err("the panic is passed on");
+        assert_eq!(
+            panic.downcast_ref::<String>().map(String::as_str),
+            Some("item 37")
+        );
+    }
+
+    #[test]
+    fn a_panic_while_absorbing_stops_the_threads() {
+        // Were the threads left waiting for room, the scope would never end.
+        let items: Vec<usize> = (0..1000).collect();
+        let caught = std::panic::catch_unwind(|| {
+            super::map_in_order(&items, |&i| i, |r| assert!(r != 5, "absorbing 5"))
+        });
+        assert!(caught.is_err());
     }
 
     #[test]
@@ -85,8 +235,8 @@ mod tests {
             },
         );
         assert_eq!(seen, (0..=10).collect::<Vec<_>>());
-        // The batch holding 10 and the one mapped meanwhile, at most.
-        let batch = 4 * rayon::current_num_threads().max(1);
-        assert!(mapped.into_inner() <= (10 / batch + 2) * batch);
+        // The window ahead of 10 and one item per thread that found no room, at most.
+        let threads = rayon::current_num_threads().max(1);
+        assert!(mapped.into_inner() <= 11 + super::ahead(threads) + threads);
     }
 }

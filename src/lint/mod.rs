@@ -230,7 +230,6 @@ pub fn check_text_in_parts(
     options: &LintOptions,
     vocabulary: Option<&mut vocabulary::Vocabulary>,
 ) -> LintedFile {
-    use rayon::prelude::*;
     let parts = options.parts(source);
     if parts.len() <= 1 {
         let mut scratch = Network::new();
@@ -262,33 +261,26 @@ pub fn check_text_in_parts(
     let mut units = Vec::new();
     let mut allows = Vec::new();
     let mut words = vocabulary::Vocabulary::default();
-    // Batches of parts on rayon's threads, absorbed in order after each batch. Not
-    // `pipeline::map_in_order`: this runs inside a file's task of a run that is itself
-    // parallel, and a rayon thread blocked on a thread of its own would starve the pool.
-    let batch = 4 * rayon::current_num_threads().max(1);
-    for batch in parts.chunks(batch) {
-        let done: Vec<_> = batch.par_iter().map(check).collect();
-        for (mut part, own, part_words) in done {
-            match network.as_deref_mut() {
-                Some(network) => {
-                    let offset = network.units.len();
-                    let arrived = network.absorb_objects(own);
-                    network.units.extend(arrived);
-                    units.extend(part.units.drain(..).map(|mut u| {
-                        u.model = u.model.map(|m| m + offset);
-                        u
-                    }));
-                }
-                None => units.extend(part.units.drain(..).map(|mut u| {
-                    u.model = None;
+    crate::pipeline::map_in_order(&parts, check, |(mut part, own, part_words)| {
+        match network.as_deref_mut() {
+            Some(network) => {
+                let offset = network.units.len();
+                let arrived = network.absorb_objects(own);
+                network.units.extend(arrived);
+                units.extend(part.units.drain(..).map(|mut u| {
+                    u.model = u.model.map(|m| m + offset);
                     u
-                })),
+                }));
             }
-            allows.append(&mut part.allows);
-            checks.add(file, &mut part, &mut diagnostics);
-            words.absorb(part_words);
+            None => units.extend(part.units.drain(..).map(|mut u| {
+                u.model = None;
+                u
+            })),
         }
-    }
+        allows.append(&mut part.allows);
+        checks.add(file, &mut part, &mut diagnostics);
+        words.absorb(part_words);
+    });
     if checks.needs_continuity() {
         continuity_in_parts(source, file, options, &mut diagnostics);
     }
