@@ -4,7 +4,6 @@
 
 use std::ops::ControlFlow;
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Condvar, Mutex, PoisonError, mpsc};
 
 /// Maps `items` on all cores and hands each result to `absorb`, on the calling thread, in the
@@ -33,13 +32,27 @@ where
 pub fn map_in_order_until<T, R>(
     items: &[T],
     map: impl Fn(&T) -> R + Sync,
-    mut absorb: impl FnMut(R) -> ControlFlow<()>,
+    absorb: impl FnMut(R) -> ControlFlow<()>,
 ) where
     T: Sync,
     R: Send,
 {
+    map_stream_in_order_until(items.iter(), map, absorb);
+}
+
+/// [`map_in_order_until`] over items that arrive from an iterator, which the mapping threads
+/// take turns to advance (it may wait for its next item: JSON's records are cut into chunks by
+/// a scan that runs beside the mapping).
+pub fn map_stream_in_order_until<I, R>(
+    items: I,
+    map: impl Fn(I::Item) -> R + Sync,
+    mut absorb: impl FnMut(R) -> ControlFlow<()>,
+) where
+    I: Iterator + Send,
+    R: Send,
+{
     let threads = rayon::current_num_threads().max(1);
-    if items.len() <= 1 || threads == 1 {
+    if items.size_hint().1.is_some_and(|most| most <= 1) || threads == 1 {
         for item in items {
             if absorb(map(item)).is_break() {
                 return;
@@ -49,18 +62,28 @@ pub fn map_in_order_until<T, R>(
     }
     let window = ahead(threads);
     let state = Window::default();
-    let next = AtomicUsize::new(0);
+    // The items and how many were taken: item `i` is the `i`-th taken.
+    let source = Mutex::new((items.fuse(), 0usize));
     let (send, receive) = mpsc::channel::<(usize, std::thread::Result<R>)>();
     std::thread::scope(|scope| {
-        for _ in 0..threads.min(items.len()) {
-            let (send, map, state, next) = (send.clone(), &map, &state, &next);
+        for _ in 0..threads {
+            let (send, map, state, source) = (send.clone(), &map, &state, &source);
             scope.spawn(move || {
                 loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    if i >= items.len() || !state.wait_for_room(i, window) {
-                        return;
-                    }
-                    let result = catch_unwind(AssertUnwindSafe(|| map(&items[i])));
+                    let (i, item) = {
+                        let mut source = source.lock().unwrap_or_else(PoisonError::into_inner);
+                        let i = source.1;
+                        // Waited for with the items locked: the others would wait for `i + 1`.
+                        if !state.wait_for_room(i, window) {
+                            return;
+                        }
+                        let Some(item) = source.0.next() else {
+                            return;
+                        };
+                        source.1 += 1;
+                        (i, item)
+                    };
+                    let result = catch_unwind(AssertUnwindSafe(|| map(item)));
                     let failed = result.is_err();
                     if send.send((i, result)).is_err() || failed {
                         return;
@@ -73,27 +96,29 @@ pub fn map_in_order_until<T, R>(
         // `absorb`): otherwise they would wait for room forever, and the scope with them.
         let _stop = StopOnDrop(&state);
         // Result `i` waits in `slots[i % window]`: a thread maps `i` only once `i - window`
-        // is absorbed, so the slot is free.
+        // is absorbed, so the slot is free, and slot `j % window` can only hold result `j`.
         let mut slots: Vec<Option<R>> = (0..window).map(|_| None).collect();
-        for j in 0..items.len() {
-            while slots[j % window].is_none() {
-                let (i, result) = receive
-                    .recv()
-                    .expect("a mapping thread ended before its result was sent");
-                match result {
-                    Ok(r) => slots[i % window] = Some(r),
-                    // A panic while mapping is a bug: passed on as it is.
-                    Err(panic) => {
-                        state.stop();
-                        std::panic::resume_unwind(panic)
-                    }
+        let mut j = 0;
+        loop {
+            while let Some(r) = slots[j % window].take() {
+                if absorb(r).is_break() {
+                    return;
+                }
+                j += 1;
+                state.absorbed(j);
+            }
+            // Every thread has ended once the items ran out: then every result has come.
+            let Ok((i, result)) = receive.recv() else {
+                return;
+            };
+            match result {
+                Ok(r) => slots[i % window] = Some(r),
+                // A panic while mapping is a bug: passed on as it is.
+                Err(panic) => {
+                    state.stop();
+                    std::panic::resume_unwind(panic)
                 }
             }
-            let r = slots[j % window].take().expect("just filled");
-            if absorb(r).is_break() {
-                return;
-            }
-            state.absorbed(j + 1);
         }
     });
 }
@@ -102,8 +127,11 @@ pub fn map_in_order_until<T, R>(
 /// that a thread seldom waits for an item that is slow to absorb, few enough that the
 /// results alive at once stay a few per thread.
 fn ahead(threads: usize) -> usize {
-    4 * threads
+    AHEAD_PER_THREAD * threads
 }
+
+/// Items mapped ahead of the one being absorbed, per thread (see [`ahead`]).
+pub const AHEAD_PER_THREAD: usize = 4;
 
 /// How far absorbing has come, which bounds how far mapping may go.
 #[derive(Default)]

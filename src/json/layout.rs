@@ -16,23 +16,16 @@
 
 use std::ops::Range;
 
-/// The `units` list of a subgraph document, cut into its records.
-#[derive(Debug)]
-pub struct UnitsLayout {
-    /// Each record's bytes, from its `{` to its `}`, in the text given to [`layout`].
-    pub units: Vec<Range<usize>>,
-    /// The document with an empty `units` list.
-    pub skeleton: String,
-}
-
-/// The layout of `body` (a document without its byte-order mark) when it is an object with one
-/// `units` member holding a list; `None` for anything else, or when a key is written with
-/// escapes (it might spell `units`). `scanned` is told the ranges of records read, a few
-/// megabytes at a time, so that a mapped text's pages can be handed back as the scan goes.
-pub fn layout(body: &str, scanned: &mut dyn FnMut(Range<usize>)) -> Option<UnitsLayout> {
+/// Scans `body` (a document without its byte-order mark) for the records of its `units` list,
+/// giving each record's bytes (from its `{` to its `}`) to `record` in order, and returns the
+/// skeleton: the document with an empty `units` list. `None` when the document is not an
+/// object with one `units` member holding a list, when a key is written with escapes (it might
+/// spell `units`), or when `record` returns `false` (its reader has stopped): then the records
+/// given so far are not a layout.
+pub fn scan(body: &str, record: &mut dyn FnMut(Range<usize>) -> bool) -> Option<String> {
     let b = body.as_bytes();
-    // The list's `[` and `]`, and its records.
-    let mut list: Option<(usize, usize, Vec<Range<usize>>)> = None;
+    // The list's `[` and `]`.
+    let mut list: Option<(usize, usize)> = None;
     members(b, skip_ws(b, 0), |b, key, value| {
         let key = &b[key + 1..string_end(b, key)? - 1];
         if key.contains(&b'\\') {
@@ -45,28 +38,18 @@ pub fn layout(body: &str, scanned: &mut dyn FnMut(Range<usize>)) -> Option<Units
         if list.is_some() {
             return None;
         }
-        let mut units = Vec::new();
-        let mut told = 0;
-        let end = elements(b, value, |b, record| {
-            let end = skip_value(b, record)?;
-            if end == record {
-                return None;
-            }
-            units.push(record..end);
-            if end - told >= SCANNED_BYTES {
-                scanned(told..end);
-                told = end;
-            }
-            Some(end)
+        let end = elements(b, value, |b, at| {
+            let end = skip_value(b, at)?;
+            (end != at && record(at..end)).then_some(end)
         })?;
-        list = Some((value, end - 1, units));
+        list = Some((value, end - 1));
         Some(end)
     })?;
-    let (open, close, units) = list?;
+    let (open, close) = list?;
     let mut skeleton = String::with_capacity(open + 1 + body.len() - close);
     skeleton.push_str(&body[..=open]);
     skeleton.push_str(&body[close..]);
-    Some(UnitsLayout { units, skeleton })
+    Some(skeleton)
 }
 
 /// Walks the object whose `{` is at `i`: `member` is given each member's key (the index of its
@@ -125,9 +108,6 @@ pub(super) fn elements(
         }
     }
 }
-
-/// How many bytes of records [`layout`] reads between two calls of its `scanned`.
-const SCANNED_BYTES: usize = 32 << 20;
 
 /// JSON's whitespace: four characters, not every ASCII one.
 fn is_ws(c: u8) -> bool {
@@ -202,19 +182,29 @@ pub(super) fn string_end(b: &[u8], i: usize) -> Option<usize> {
 mod tests {
     use super::*;
 
+    /// The records and the skeleton, or `None`.
+    fn layout(body: &str) -> Option<(Vec<Range<usize>>, String)> {
+        let mut records = Vec::new();
+        let skeleton = scan(body, &mut |r| {
+            records.push(r);
+            true
+        })?;
+        Some((records, skeleton))
+    }
+
     #[test]
     fn finds_each_record_and_the_rest() {
         let body = r#" {"format": "foon-subgraph", "units" : [ {"a": "]\"}", "b": [1, {}]} ,{} ], "version": 1} "#;
-        let found = layout(body, &mut |_| {}).expect("a layout");
-        let records: Vec<&str> = found.units.iter().map(|r| &body[r.clone()]).collect();
+        let (units, skeleton) = layout(body).expect("a layout");
+        let records: Vec<&str> = units.iter().map(|r| &body[r.clone()]).collect();
         assert_eq!(records, [r#"{"a": "]\"}", "b": [1, {}]}"#, "{}"]);
         assert_eq!(
-            found.skeleton,
+            skeleton,
             r#" {"format": "foon-subgraph", "units" : [], "version": 1} "#
         );
-        let empty = layout(r#"{"units": [ ]}"#, &mut |_| {}).expect("a layout");
-        assert!(empty.units.is_empty());
-        assert_eq!(empty.skeleton, r#"{"units": []}"#);
+        let (units, skeleton) = layout(r#"{"units": [ ]}"#).expect("a layout");
+        assert!(units.is_empty());
+        assert_eq!(skeleton, r#"{"units": []}"#);
     }
 
     #[test]
@@ -233,7 +223,7 @@ mod tests {
             r#"{"units": [] "x": 1}"#,
             r#"{"format": "a\"b"#,
         ] {
-            assert!(layout(body, &mut |_| {}).is_none(), "{body}");
+            assert!(layout(body).is_none(), "{body}");
         }
     }
 
@@ -244,6 +234,17 @@ mod tests {
             "[".repeat(100_000),
             "]".repeat(100_000)
         );
-        assert_eq!(layout(&body, &mut |_| {}).expect("a layout").units.len(), 1);
+        assert_eq!(layout(&body).expect("a layout").0.len(), 1);
+    }
+
+    #[test]
+    fn a_reader_that_stops_stops_the_scan() {
+        let body = r#"{"units": [{}, {}, {}], "format": "foon-subgraph"}"#;
+        let mut seen = 0;
+        let stopped = scan(body, &mut |_| {
+            seen += 1;
+            seen < 2
+        });
+        assert_eq!((stopped, seen), (None, 2));
     }
 }

@@ -224,10 +224,11 @@ fn read_whole(source: &Source, file: FileId, fallback: Span) -> Result<Read, Dia
 
 /// Reads a foon subgraph document larger than `part_bytes` in chunks of its unit records of
 /// about that size, each parsed, lowered and written as text on its own, on all cores, and
-/// joined in order (see [`super::layout`]). `None` when the document is not one that reads
-/// (or is small): [`read_whole`] then reads it for the same result or the same error. A record
-/// that serde reads but the model cannot hold (a times word other than `assumed`, say) is the
-/// error, the first in the document, as when read whole.
+/// joined in order (see [`super::layout`]). The scan that finds the records runs beside them
+/// and hands each chunk over as soon as it is found. `None` when the document is not one that
+/// reads (or is small): [`read_whole`] then reads it for the same result or the same error. A
+/// record that serde reads but the model cannot hold (a times word other than `assumed`, say)
+/// is the error, the first in the document, as when read whole.
 fn read_in_chunks(
     source: &Source,
     file: FileId,
@@ -238,52 +239,65 @@ fn read_in_chunks(
     if body.len() <= part_bytes {
         return None;
     }
-    let layout = super::layout::layout(body, &mut |records| {
-        source.text.release(bom + records.start..bom + records.end);
-    })?;
-    // The scan read the whole text: handed back, read again chunk by chunk.
-    source.text.release_all();
-    let skeleton: super::SubgraphDocument = serde_json::from_str(&layout.skeleton).ok()?;
-    if skeleton.format != super::SUBGRAPH_FORMAT || skeleton.version != 1 {
-        return None;
-    }
-    let mut chunks = Vec::new();
-    let (mut first, mut bytes) = (0, 0);
-    for (i, record) in layout.units.iter().enumerate() {
-        bytes += record.len();
-        if bytes >= part_bytes {
-            chunks.push(first..i + 1);
-            (first, bytes) = (i + 1, 0);
-        }
-    }
-    if first < layout.units.len() {
-        chunks.push(first..layout.units.len());
-    }
     let mut all = Written::default();
     let mut error = None;
     let mut readable = true;
-    crate::pipeline::map_in_order_until(
-        &chunks,
-        |indexes| {
-            let chunk = read_chunk(source, &layout.units, indexes.clone(), file, fallback);
-            let records =
-                bom + layout.units[indexes.start].start..bom + layout.units[indexes.end - 1].end;
-            source.text.release(records);
-            chunk
-        },
-        |chunk| {
-            let Some((written, first_error)) = chunk else {
-                readable = false;
-                return std::ops::ControlFlow::Break(());
-            };
-            if error.is_none() {
-                error = first_error;
-                all.extend(written);
-            }
-            std::ops::ControlFlow::Continue(())
-        },
+    // Chunks found but not yet taken: a few per thread, so that the scan, which reads the
+    // pages first, is never far ahead of the threads that read them again and hand them back.
+    let (found, chunks) = std::sync::mpsc::sync_channel::<Chunk>(
+        crate::pipeline::AHEAD_PER_THREAD * rayon::current_num_threads().max(1),
     );
+    let skeleton = std::thread::scope(|scope| {
+        let scan = scope.spawn(move || {
+            let (mut chunk, mut bytes) = (Chunk::default(), 0);
+            let skeleton = super::layout::scan(body, &mut |record| {
+                bytes += record.len();
+                chunk.records.push(record);
+                if bytes < part_bytes {
+                    return true;
+                }
+                bytes = 0;
+                let next = Chunk {
+                    first: chunk.first + chunk.records.len(),
+                    records: Vec::new(),
+                };
+                // Sent to threads that stopped: the document is read whole.
+                found.send(std::mem::replace(&mut chunk, next)).is_ok()
+            })?;
+            if !chunk.records.is_empty() {
+                found.send(chunk).ok()?;
+            }
+            Some(skeleton)
+        });
+        crate::pipeline::map_stream_in_order_until(
+            chunks.into_iter(),
+            |chunk| {
+                let read = read_chunk(source, &chunk, file, fallback);
+                let (first, last) = (&chunk.records[0], &chunk.records[chunk.records.len() - 1]);
+                source.text.release(bom + first.start..bom + last.end);
+                read
+            },
+            |chunk| {
+                let Some((written, first_error)) = chunk else {
+                    readable = false;
+                    return std::ops::ControlFlow::Break(());
+                };
+                if error.is_none() {
+                    error = first_error;
+                    all.extend(written);
+                }
+                std::ops::ControlFlow::Continue(())
+            },
+        );
+        // A panic in the scan is a bug: passed on as it is.
+        scan.join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+    });
     if !readable {
+        return None;
+    }
+    let skeleton: super::SubgraphDocument = serde_json::from_str(&skeleton?).ok()?;
+    if skeleton.format != super::SUBGRAPH_FORMAT || skeleton.version != 1 {
         return None;
     }
     Some(match error {
@@ -292,12 +306,19 @@ fn read_in_chunks(
     })
 }
 
-/// The records `indexes` of a subgraph document, parsed, lowered into a network of their own
-/// and written; with the first that the model cannot hold. `None` if serde cannot read one.
+/// Consecutive records of a document's `units` list: the bytes of each, and the index of the
+/// first.
+#[derive(Debug, Default)]
+struct Chunk {
+    first: usize,
+    records: Vec<std::ops::Range<usize>>,
+}
+
+/// The records of `chunk`, parsed, lowered into a network of their own and written; with the
+/// first that the model cannot hold. `None` if serde cannot read one.
 fn read_chunk(
     source: &Source,
-    records: &[std::ops::Range<usize>],
-    indexes: std::ops::Range<usize>,
+    chunk: &Chunk,
     file: FileId,
     fallback: Span,
 ) -> Option<(Written, Option<String>)> {
@@ -308,8 +329,8 @@ fn read_chunk(
     let mut positions = Positions::default();
     let mut unit_places = UnitPlaces::default();
     let mut error = None;
-    for i in indexes {
-        let range = records[i].clone();
+    for (k, range) in chunk.records.iter().enumerate() {
+        let i = chunk.first + k;
         let text = &body[range.clone()];
         let record: super::UnitRecord = serde_json::from_str(text).ok()?;
         if error.is_some() {

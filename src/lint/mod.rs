@@ -834,6 +834,8 @@ pub fn lint_with(db: &SourceDb, options: &LintOptions) -> LintReport {
     }
     ids::check_run(&id_uses, &mut diagnostics);
     vocabulary.check(&mut diagnostics);
+    // A network's vocabulary is a table of a million labels: freed while the report is made.
+    crate::dispose::dispose(vocabulary);
     motion_typos::join_parts(&mut diagnostics);
     one_finding_per_motion_typo(&mut diagnostics);
     // Stable, on all cores: the order of one sequential stable sort.

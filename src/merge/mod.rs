@@ -216,6 +216,7 @@ pub fn merge_while<R>(
         let check = scope.spawn(move || {
             let mut found = Vec::new();
             vocabulary.check(&mut found);
+            crate::dispose::dispose(vocabulary);
             found
         });
         let result = meanwhile(&merged);
@@ -270,6 +271,7 @@ pub fn merge_streaming(
     drop(std::mem::take(&mut merged.network));
     let mut variants = Vec::new();
     vocabulary.check(&mut variants);
+    crate::dispose::dispose(vocabulary);
     add_variants(&mut merged, variants);
     Ok(merged)
 }
