@@ -6,13 +6,14 @@
 //! One concept a file: [`fields`] splits a line into fields, [`controls`] reports invalid and
 //! control characters, [`tags`] reads the tag and dispatches, [`lines`] reads the fields of an
 //! object, state or motion line, [`value`] and [`time`] are the grammars of related values and
-//! motion times, [`units`] groups lines into units and [`parts`] cuts a large file into parts
-//! that parse alone. Each fast path sits beside the slow path it shortcuts, and
+//! motion times, [`marks`] finds the bytes that end lines and fields, [`units`] groups lines
+//! into units and [`parts`] cuts a large file into parts that parse alone. Each fast path sits beside the slow path it shortcuts, and
 //! [`parse_without_fast_paths`] exists so a test can check that both give the same result.
 
 mod controls;
 mod fields;
 mod lines;
+mod marks;
 mod parts;
 mod tags;
 mod time;
@@ -156,8 +157,7 @@ impl<'a> Parser<'a> {
         let mut tokens: Tokens = Vec::with_capacity(16);
         // The TABs, line ends and `\r`s of the whole part, found by one vectorised scan: a
         // plain line is split at its TABs without looking at its other bytes.
-        let mut marks =
-            memchr::memchr3_iter(b'\t', b'\n', b'\r', &bytes[start..]).map(|i| i + start);
+        let mut marks = marks::Marks::new(&bytes[start..]).map(|i| i + start);
         let mut tabs: smallvec::SmallVec<[usize; 8]> = smallvec::SmallVec::new();
         let mut line_start = start;
         while line_start < text.len() {
