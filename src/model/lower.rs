@@ -57,6 +57,8 @@ pub fn lower_file_recording(
         notation,
         written,
     };
+    // Each growth of the list would copy every unit so far.
+    lowerer.network.units.reserve(file.units.len());
     file.units
         .iter()
         .map(|unit| {

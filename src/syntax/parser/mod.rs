@@ -80,8 +80,10 @@ fn parse_with(source: &Source, file_id: FileId, part: &Part, paths: Paths) -> Pa
         file_id,
         diagnostics: Vec::new(),
         fields: Vec::with_capacity(lines * 3),
-        spans: Vec::new(),
-        motions: Vec::new(),
+        // Room for the lists' usual sizes (a related value or list every four lines, a motion
+        // every dozen), so that they seldom grow: each growth copies the whole list.
+        spans: Vec::with_capacity(lines / 4),
+        motions: Vec::with_capacity(lines / 12),
         numbered: false,
         untagged: [(0, Span::default()); 3],
         has_controls: paths == Paths::Slow || has_control_bytes(text),
