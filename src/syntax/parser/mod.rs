@@ -160,7 +160,9 @@ impl<'a> Parser<'a> {
         // The TABs, line ends and `\r`s of the whole part, found by one vectorised scan: a
         // plain line is split at its TABs without looking at its other bytes.
         let mut marks = marks::Marks::new(&bytes[start..]).map(|i| i + start);
-        let mut tabs: smallvec::SmallVec<[usize; 8]> = smallvec::SmallVec::new();
+        // Reused for every line (a plain `Vec`: a small vector's push and reads branch on
+        // where its items are, and this is pushed to for every field of every line).
+        let mut tabs: Vec<usize> = Vec::with_capacity(16);
         let mut line_start = start;
         while line_start < text.len() {
             tabs.clear();

@@ -23,15 +23,6 @@ impl Parser<'_> {
             return None;
         }
         let inner = &text[1..text.len() - 1];
-        // One pass over the bytes: no bracket inside, and where the commas are.
-        let mut commas: SmallVec<[usize; 8]> = SmallVec::new();
-        for (i, &b) in inner.as_bytes().iter().enumerate() {
-            match b {
-                b'[' | b']' | b'{' | b'}' => return None,
-                b',' => commas.push(i),
-                _ => {}
-            }
-        }
         // An item's span without the whitespace around it (`None` if it is all whitespace).
         // Most items start and end with a plain ASCII letter: nothing to trim, nothing decoded.
         let trimmed = |start: usize, end: usize| {
@@ -44,23 +35,38 @@ impl Parser<'_> {
             };
             (!item.is_empty()).then(|| span.sub(1 + start + lead, 1 + start + lead + item.len()))
         };
-        match (bytes[0], bytes[bytes.len() - 1]) {
-            (b'[', b']') if commas.is_empty() => Some(StateValue::Object {
+        let is_bracket = |b: u8| matches!(b, b'[' | b']' | b'{' | b'}');
+        if bytes[0] == b'[' {
+            if inner.bytes().any(|b| is_bracket(b) || b == b',') {
+                return None;
+            }
+            return Some(StateValue::Object {
                 span,
                 inner: trimmed(0, inner.len())?,
-            }),
-            (b'{', b'}') => {
-                let mut items: SmallVec<[Span; 8]> = SmallVec::new();
-                let mut start = 0;
-                for end in commas.iter().copied().chain([inner.len()]) {
-                    items.push(trimmed(start, end)?);
-                    start = end + 1;
-                }
-                let items = self.push_spans(&items);
-                Some(StateValue::Ingredients { span, items })
-            }
-            _ => None,
+            });
         }
+        // One pass over the bytes: no bracket inside, and each item pushed as its comma is
+        // found, straight into the file's span list (taken back if the value is not plain).
+        let first = self.spans.len();
+        let mut start = 0;
+        for (i, b) in inner.bytes().enumerate().chain([(inner.len(), b',')]) {
+            let item = match b {
+                b',' => trimmed(start, i),
+                b if is_bracket(b) => None,
+                _ => continue,
+            };
+            let Some(item) = item else {
+                self.spans.truncate(first);
+                return None;
+            };
+            self.spans.push(item);
+            start = i + 1;
+        }
+        let items = SpanList {
+            start: first as u32,
+            end: self.spans.len() as u32,
+        };
+        Some(StateValue::Ingredients { span, items })
     }
 
     pub(super) fn state_value(&mut self, span: Span) -> StateValue {
