@@ -11,8 +11,9 @@ use crate::syntax::ast::{Line, LineKind, Separator, StateValue};
 /// uses the part has.
 pub fn check(input: &FileInput, out: &mut Vec<Diagnostic>) -> Vec<(Box<str>, usize, usize)> {
     let mut upper_case = UpperCaseLabels::default();
+    let fields_may_have_spaces = fields_may_have_spaces(input);
     for line in &input.syntax.lines {
-        check_whitespace(input, line, out);
+        check_whitespace(input, line, fields_may_have_spaces, out);
         check_case(input, line, &mut upper_case, out);
         if let LineKind::State(state) = &line.kind
             && let Some(StateValue::Ingredients { span, .. }) = &state.value
@@ -63,12 +64,48 @@ fn space_by_comma(text: &str) -> Option<usize> {
     before
 }
 
-fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
-    let text = input.text(line.span);
-    let trimmed = text.trim_end_matches([' ', '\t']);
-    if trimmed.len() < text.len() {
-        let span = line.span.sub(trimmed.len(), text.len());
-        let what = if trimmed.is_empty() {
+/// Whether some field of the lines may be empty between two TABs or have spaces at an end:
+/// only where the text has two TABs in a row, a space beside a TAB, a line that starts with a
+/// space or a `\r` (the rest of a line's spaces are inside its fields, or trailing). Nearly
+/// every part has none of them, and then no line's fields need to be looked at.
+fn fields_may_have_spaces(input: &FileInput) -> bool {
+    let lines = &input.syntax.lines;
+    let (Some(first), Some(last)) = (lines.first(), lines.last()) else {
+        return false;
+    };
+    let bytes = input.source.text.as_bytes();
+    let text = bytes
+        .get(first.span.start as usize..last.span.end as usize)
+        .unwrap_or(bytes);
+    text.first() == Some(&b' ')
+        || memchr::memchr(b'\r', text).is_some()
+        || ["\t\t", "\t ", " \t", "\n "]
+            .iter()
+            .any(|pair| memchr::memmem::find(text, pair.as_bytes()).is_some())
+}
+
+fn check_whitespace(
+    input: &FileInput,
+    line: &Line,
+    fields_may_have_spaces: bool,
+    out: &mut Vec<Diagnostic>,
+) {
+    let bytes = input
+        .source
+        .text
+        .as_bytes()
+        .get(line.span.range())
+        .unwrap_or(&[]);
+    // Spaces and TABs are ASCII: trimmed byte by byte, only when the last byte is one.
+    let trailing = bytes
+        .iter()
+        .rev()
+        .take_while(|&&b| b == b' ' || b == b'\t')
+        .count();
+    if trailing > 0 {
+        let trimmed_len = bytes.len() - trailing;
+        let span = line.span.sub(trimmed_len, bytes.len());
+        let what = if trimmed_len == 0 {
             "whitespace-only line"
         } else {
             "trailing whitespace"
@@ -85,7 +122,8 @@ fn check_whitespace(input: &FileInput, line: &Line, out: &mut Vec<Diagnostic>) {
         );
         return;
     }
-    if line.separator == Separator::Spaces
+    if !fields_may_have_spaces
+        || line.separator == Separator::Spaces
         || matches!(line.kind, LineKind::Comment { .. } | LineKind::Blank)
     {
         return;
@@ -303,6 +341,56 @@ mod tests {
                     assert_eq!(super::has_upper_or_non_ascii(&bytes), want, "{bytes:?}");
                 }
             }
+        }
+    }
+
+    /// The F701 findings of one line in a unit, and of the same line in a file whose other
+    /// lines give the part-wide test every reason to look (a space beside a TAB elsewhere).
+    fn whitespace_findings(line: &str) -> (Vec<crate::Span>, Vec<crate::Span>) {
+        let f701 = |text: String| {
+            let source = crate::Source::new("t.txt", text);
+            let mut network = crate::model::Network::new();
+            let (found, _) = crate::lint::lint_text(&source, crate::FileId(0), &mut network);
+            found
+                .into_iter()
+                .filter(|d| d.code() == "F701")
+                .map(|d| d.span)
+                .collect::<Vec<_>>()
+        };
+        let unit = format!("{line}\nS\tfull\nM\tpour\nO\tcup\t0\nS\tempty\n//\n");
+        let alone = f701(unit.clone());
+        // The same spans, moved by the line before them.
+        let extra = "# a \tcomment\n";
+        let with = f701(format!("{extra}{unit}"))
+            .into_iter()
+            .filter(|s| s.start as usize >= extra.len())
+            .map(|s| crate::Span::new(s.start as usize - extra.len(), s.end as usize - extra.len()))
+            .collect();
+        (alone, with)
+    }
+
+    #[test]
+    fn the_part_wide_test_misses_no_field_with_spaces() {
+        for line in [
+            "O\t cup\t1",
+            "O\tcup \t1",
+            "O\tcup\t\t1",
+            " O\tcup\t1",
+            "O\tcup\t1 ",
+            "O\tcup\t1\t",
+            "\tO\tcup\t1",
+            "O\tcup\t1\r",
+            "O\tcup white\t1",
+            "O\tcup\t1",
+        ] {
+            let (alone, with) = whitespace_findings(line);
+            assert_eq!(alone, with, "{line:?}");
+            let spaced = line.contains("\t ")
+                || line.contains(" \t")
+                || line.contains("\t\t")
+                || line.starts_with(' ')
+                || line.ends_with([' ', '\t']);
+            assert_eq!(!alone.is_empty(), spaced, "{line:?}: {alone:?}");
         }
     }
 
