@@ -310,7 +310,11 @@ fn check_ingredients<'a>(
                 None
             })
         } else {
-            items[..i].iter().find(|s| input.text(**s) == name).copied()
+            // Lengths first: most items differ in length, and then no text is compared.
+            items[..i]
+                .iter()
+                .find(|s| s.len() == item.len() && input.text(**s) == name)
+                .copied()
         };
         if let Some(first) = first {
             repeats.push((*item, first));
