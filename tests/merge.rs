@@ -241,6 +241,39 @@ fn levels_compare_less_and_less() {
 }
 
 #[test]
+fn a_load_without_notes_on_copies_merges_the_same_network() {
+    // What `foon plan` loads: the same units, sources and counts, without the notes that
+    // keep a summary of every unit.
+    let reordered = "O\tbowl\t0\nS\tempty\nO\tegg\t0\nS\twhole\nM\tcrack*\t0:10\t0:12\nO\tbowl\t0\nS\tcontains\t{egg,egg}\nO\tegg\t0\nS\tin\t[bowl]\nS\tcracked\n//\n";
+    let mut db = foon::SourceDb::new();
+    db.add(foon::Source::new("a.txt", format!("//\n{CRACK}")));
+    db.add(foon::Source::new("b.txt", format!("//\n{reordered}")));
+    let with = foon::merge::merge(&db, &foon::merge::MergeOptions::default()).expect("merges");
+    let options = foon::merge::MergeOptions {
+        skip_copy_notes: true,
+        ..Default::default()
+    };
+    let without = foon::merge::merge(&db, &options).expect("merges");
+    let codes =
+        |m: &foon::merge::Merged| -> Vec<&str> { m.diagnostics.iter().map(|d| d.code()).collect() };
+    assert!(
+        codes(&with).contains(&"F951") && codes(&with).contains(&"F952"),
+        "{:?}",
+        codes(&with)
+    );
+    let others: Vec<&str> = codes(&with)
+        .into_iter()
+        .filter(|c| !matches!(*c, "F951" | "F952"))
+        .collect();
+    assert_eq!(codes(&without), others);
+    assert_eq!(with.stats, without.stats);
+    assert_eq!(
+        foon::merge::to_text(&with, &db, true),
+        foon::merge::to_text(&without, &db, true)
+    );
+}
+
+#[test]
 fn times_flags_and_state_order_do_not_count_but_conflicts_are_reported() {
     let dir = tempfile::tempdir().unwrap();
     let reordered = "O\tbowl\t0\nS\tempty\nO\tegg\t0\nS\twhole\nM\tcrack*\t0:10\t0:12\nO\tbowl\t0\nS\tcontains\t{egg,egg}\nO\tegg\t0\nS\tin\t[bowl]\nS\tcracked\n//\n";

@@ -145,6 +145,7 @@ pub(crate) fn merge_network(db: &SourceDb) -> Result<crate::merge::Merged, super
     let options = crate::merge::MergeOptions {
         skip_invalid: true,
         skip_vocabulary: true,
+        skip_copy_notes: true,
         ..Default::default()
     };
     crate::merge::merge(db, &options).map_err(|_| "the network could not be read".into())

@@ -64,6 +64,10 @@ pub struct MergeOptions {
     /// count motions never shows its warnings, and on a large vocabulary the check is a tenth
     /// of the load.
     pub skip_vocabulary: bool,
+    /// Skip the notes on copies of a unit that differ from its first copy in their moves flags
+    /// or composite mark (F951, F952: info): a network loaded only to plan never shows them,
+    /// and their summary of every unit is kept for the whole load.
+    pub skip_copy_notes: bool,
 }
 
 /// Where one copy of a unit was read.
@@ -318,7 +322,7 @@ fn absorb_all(
         }));
     }
     let render = stream.as_ref().map(|s| s.format());
-    let mut state = Absorbed::new(options.level, stream);
+    let mut state = Absorbed::new(options.level, stream, !options.skip_copy_notes);
     // A unit takes a dozen lines or more: room for all, so the list of a large merge is not
     // copied as it grows (untouched room costs no memory).
     let lines: usize = db.iter().map(|(_, s)| s.line_count()).sum();
@@ -326,7 +330,9 @@ fn absorb_all(
         state.reader.units.reserve(lines / 12);
         state.first.reserve(lines / 12);
     }
-    state.kept.reserve(lines / 12);
+    if state.notes_on_copies {
+        state.kept.reserve(lines / 12);
+    }
     let mut absorbed = 0;
     crate::pipeline::map_in_order_until(
         &pieces,
@@ -357,7 +363,9 @@ fn absorb_all(
         reader,
         first,
         more,
-        kept,
+        kept: _,
+        notes_on_copies: _,
+        distinct,
         stream,
         mut diagnostics,
         id_uses,
@@ -381,7 +389,6 @@ fn absorb_all(
         return Err(MergeStopped::Refused(MergeRefused { diagnostics }));
     }
     diagnostics.retain(|d| d.severity != Severity::Error || options.skip_invalid);
-    let distinct = kept.len();
     let merged = Merged {
         network: reader,
         sources: Sources::gather(first, more),
@@ -405,6 +412,10 @@ struct Absorbed<'s, 'w> {
     reader: Network,
     /// A summary of each distinct unit, for the copies that come later.
     kept: Vec<KeptUnit>,
+    /// Whether copies of a unit are checked against `kept` (else `kept` stays empty).
+    notes_on_copies: bool,
+    /// The distinct units so far.
+    distinct: usize,
     /// Where new units are written instead of kept in `reader`, when they are streamed.
     stream: Option<&'s mut write::Stream<'w>>,
     /// For each unit of `reader`, where its first copy was read.
@@ -424,10 +435,16 @@ struct Absorbed<'s, 'w> {
 }
 
 impl<'s, 'w> Absorbed<'s, 'w> {
-    fn new(level: Level, stream: Option<&'s mut write::Stream<'w>>) -> Absorbed<'s, 'w> {
+    fn new(
+        level: Level,
+        stream: Option<&'s mut write::Stream<'w>>,
+        notes_on_copies: bool,
+    ) -> Absorbed<'s, 'w> {
         Absorbed {
             reader: Network::default(),
             kept: Vec::new(),
+            notes_on_copies,
+            distinct: 0,
             stream,
             first: Vec::new(),
             more: Vec::new(),
@@ -511,14 +528,18 @@ impl<'s, 'w> Absorbed<'s, 'w> {
             };
             match self.dedup.find_or_insert(&unit, &self.reader) {
                 Some(slot) => {
-                    let kept = &self.kept[slot];
-                    report_conflicts(kept, &unit, &self.reader, &mut self.diagnostics);
+                    if let Some(kept) = self.kept.get(slot) {
+                        report_conflicts(kept, &unit, &self.reader, &mut self.diagnostics);
+                    }
                     if self.stream.is_none() {
                         self.more.push((slot as u32, provenance));
                     }
                 }
                 None => {
-                    self.kept.push(KeptUnit::of(&unit));
+                    if self.notes_on_copies {
+                        self.kept.push(KeptUnit::of(&unit));
+                    }
+                    self.distinct += 1;
                     match (&mut self.stream, rendered) {
                         (Some(stream), Some(rendered)) => stream.unit(rendered.unit(index)),
                         _ => {
