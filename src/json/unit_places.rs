@@ -48,38 +48,26 @@ impl UnitPlaces {
         let span = |start: usize, end: usize| Span::new(base + start, base + end);
         let start = skip_ws(b, 0);
         let end = members(b, start, |b, key, value| {
-            if key_is(b, key, "inputs") || key_is(b, key, "outputs") {
-                let objects = if key_is(b, key, "inputs") {
-                    &mut self.inputs
-                } else {
-                    &mut self.outputs
-                };
+            let side = if key_is(b, key, "inputs") {
+                Some(&mut self.inputs)
+            } else if key_is(b, key, "outputs") {
+                Some(&mut self.outputs)
+            } else {
+                None
+            };
+            if let Some(objects) = side {
                 elements(b, value, |b, object| {
-                    let mut label = None;
-                    let end = members(b, object, |b, key, value| {
-                        let end = skip_value(b, value)?;
-                        if key_is(b, key, "label") {
-                            label = Some(span(value, end));
-                        }
-                        Some(end)
-                    })?;
+                    let (end, label) = labelled(b, object)?;
                     objects.push(ObjectPlaces {
                         record: span(object, end),
-                        label,
+                        label: label.map(|(s, e)| span(s, e)),
                     });
                     Some(end)
                 })
             } else if key_is(b, key, "motion") {
-                let mut label = None;
-                let end = members(b, value, |b, key, value| {
-                    let end = skip_value(b, value)?;
-                    if key_is(b, key, "label") {
-                        label = Some(span(value, end));
-                    }
-                    Some(end)
-                })?;
+                let (end, label) = labelled(b, value)?;
                 self.motion = Some(span(value, end));
-                self.motion_label = label;
+                self.motion_label = label.map(|(s, e)| span(s, e));
                 Some(end)
             } else {
                 skip_value(b, value)
@@ -88,4 +76,18 @@ impl UnitPlaces {
         self.record = span(start, end);
         Some(())
     }
+}
+
+/// Walks the record whose `{` is at `at` (an object or the motion): the byte after it, and
+/// where its `label` value starts and ends.
+fn labelled(b: &[u8], at: usize) -> Option<(usize, Option<(usize, usize)>)> {
+    let mut label = None;
+    let end = members(b, at, |b, key, value| {
+        let end = skip_value(b, value)?;
+        if key_is(b, key, "label") {
+            label = Some((value, end));
+        }
+        Some(end)
+    })?;
+    Some((end, label))
 }
