@@ -72,32 +72,28 @@ impl Source {
     }
 
     fn of_text(name: String, text: SourceText) -> Source {
-        let lines = if text.is_mapped() {
-            // Counted a window at a time, each window's pages handed back once counted: a
-            // gigabyte file is not all in memory before any command has read a line of it.
-            let mut lines = LineBlocks::default();
-            let bytes = text.as_bytes();
-            for (w, window) in bytes.chunks(RELEASE_WINDOW).enumerate() {
-                lines.count(window);
-                text.release(w * RELEASE_WINDOW..w * RELEASE_WINDOW + window.len());
-            }
-            lines
-        } else {
-            LineBlocks::new(text.as_bytes())
-        };
         Source {
             name,
-            lines,
+            lines: LineBlocks::new(text.as_bytes()),
             text,
             invalid_utf8: Vec::new(),
         }
     }
 
-    /// A source of a mapped file ([`SourceText::mapped`]); one that is not UTF-8 is copied,
-    /// lossily converted, as [`Source::from_bytes`] does.
+    /// A source of a mapped file ([`SourceText::mapped_with`]); one that is not UTF-8 is
+    /// copied, lossily converted, as [`Source::from_bytes`] does. Its lines are counted a
+    /// window at a time as its UTF-8 is checked, each window's pages handed back once both
+    /// are done: a gigabyte file is not all in memory before any command has read a line of
+    /// it, and its pages are read once before the parts are.
     pub fn from_map(name: impl Into<String>, map: memmap2::Mmap, slot: MapSlot) -> Source {
-        match SourceText::mapped(map, slot) {
-            Ok(text) => Source::of_text(name.into(), text),
+        let mut lines = LineBlocks::default();
+        match SourceText::mapped_with(map, slot, |bytes, window| lines.count(bytes, window)) {
+            Ok(text) => Source {
+                name: name.into(),
+                lines,
+                text,
+                invalid_utf8: Vec::new(),
+            },
             Err(map) => Source::from_invalid(name.into(), &map),
         }
     }
@@ -164,6 +160,15 @@ impl Source {
         Some(start..end)
     }
 
+    /// Whether the text has digits, a colon, digits, a colon and a digit anywhere: a
+    /// three-part time (`1:02:03`), or something a line might hold besides. Found as the lines
+    /// are counted, so a mapped file's pages are read once for both: whether a cut file's parts
+    /// must be parsed once more to decide how its three-part times read
+    /// ([`crate::syntax::parser::split`]).
+    pub fn may_have_three_part_time(&self) -> bool {
+        self.lines.three_part_time
+    }
+
     /// The number of lines (a text without a newline is one line).
     pub fn line_count(&self) -> usize {
         self.lines.newlines + 1
@@ -216,10 +221,8 @@ pub const LINE_BLOCK: usize = 512;
 /// Texts at least this large are counted on all cores.
 const PARALLEL_COUNT_BYTES: usize = 4 << 20;
 
-/// The bytes of a mapped text whose lines are counted before its pages are handed back (a
-/// whole number of blocks).
-const RELEASE_WINDOW: usize = 32 << 20;
-const _: () = assert!(RELEASE_WINDOW.is_multiple_of(LINE_BLOCK));
+// A mapped text's lines are counted a window at a time: a window is whole blocks.
+const _: () = assert!(text::CHECK_WINDOW.is_multiple_of(LINE_BLOCK));
 
 /// A text's line index: for each block of [`LINE_BLOCK`] bytes, the newlines before it. One
 /// vectorised count per block, independent of the others, so a large text is counted on all
@@ -229,6 +232,8 @@ struct LineBlocks {
     /// One entry per block, and one for the end of the text.
     newlines_before: Vec<u32>,
     newlines: usize,
+    /// See [`Source::may_have_three_part_time`].
+    three_part_time: bool,
 }
 
 impl Default for LineBlocks {
@@ -236,6 +241,7 @@ impl Default for LineBlocks {
         LineBlocks {
             newlines_before: vec![0],
             newlines: 0,
+            three_part_time: false,
         }
     }
 }
@@ -243,27 +249,58 @@ impl Default for LineBlocks {
 impl LineBlocks {
     fn new(bytes: &[u8]) -> LineBlocks {
         let mut lines = LineBlocks::default();
-        lines.count(bytes);
+        lines.count(bytes, 0..bytes.len());
         lines
     }
 
-    /// Counts the lines of `bytes`, the text after what was counted so far (which ended at a
-    /// block's end, or is all of the text).
-    fn count(&mut self, bytes: &[u8]) {
+    /// Counts the lines of `text[range]`, the text after what was counted so far (which
+    /// ended at a block's end, or is all of the text), and looks at its colons for a
+    /// three-part time (the colons' neighbours may be outside the range).
+    fn count(&mut self, text: &[u8], range: Range<usize>) {
         use rayon::prelude::*;
-        let count = |block: &[u8]| memchr::memchr_iter(b'\n', block).count() as u32;
-        let counts: Vec<u32> = if bytes.len() >= PARALLEL_COUNT_BYTES {
-            bytes.par_chunks(LINE_BLOCK).map(count).collect()
+        let block = |(index, block): (usize, &[u8])| {
+            let start = range.start + index * LINE_BLOCK;
+            let colons = memchr::memchr_iter(b':', block).map(|colon| start + colon);
+            let three = colons
+                .into_iter()
+                .any(|colon| three_part_time_at(text, colon));
+            let newlines = memchr::memchr_iter(b'\n', block).count() as u32;
+            (newlines, three)
+        };
+        let bytes = &text[range.clone()];
+        let counts: Vec<(u32, bool)> = if bytes.len() >= PARALLEL_COUNT_BYTES {
+            bytes
+                .par_chunks(LINE_BLOCK)
+                .enumerate()
+                .map(block)
+                .collect()
         } else {
-            bytes.chunks(LINE_BLOCK).map(count).collect()
+            bytes.chunks(LINE_BLOCK).enumerate().map(block).collect()
         };
         self.newlines_before.reserve(counts.len());
-        for c in counts {
-            self.newlines += c as usize;
+        for (newlines, three) in counts {
+            self.newlines += newlines as usize;
+            self.three_part_time |= three;
             // Positions are 32-bit, and so is any count of newlines in them.
             self.newlines_before.push(self.newlines as u32);
         }
     }
+}
+
+/// Whether the colon at `colon` is the first of a three-part time: digits, the colon, digits,
+/// a colon and a digit (or something a line might hold besides, see
+/// [`Source::may_have_three_part_time`]).
+fn three_part_time_at(bytes: &[u8], colon: usize) -> bool {
+    let digits = bytes[colon + 1..]
+        .iter()
+        .take_while(|b| b.is_ascii_digit())
+        .count();
+    let next = colon + 1 + digits;
+    colon > 0
+        && bytes[colon - 1].is_ascii_digit()
+        && digits > 0
+        && bytes.get(next) == Some(&b':')
+        && bytes.get(next + 1).is_some_and(u8::is_ascii_digit)
 }
 
 /// All sources of one run, addressed by [`FileId`]; diagnostics point into it.
@@ -358,7 +395,7 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceDb {
 
 #[cfg(test)]
 mod line_index_tests {
-    use super::{LINE_BLOCK, RELEASE_WINDOW, Source};
+    use super::{LINE_BLOCK, Source, text::CHECK_WINDOW as RELEASE_WINDOW};
 
     /// A mapped text's lines are counted a window at a time: the index is the one of the
     /// whole text counted at once.
@@ -379,6 +416,42 @@ mod line_index_tests {
         assert_eq!(mapped.lines.newlines_before, string.lines.newlines_before);
         for offset in [0, RELEASE_WINDOW - 1, RELEASE_WINDOW, text.len()] {
             assert_eq!(mapped.line_col(offset), string.line_col(offset));
+        }
+    }
+
+    /// A three-part time is seen wherever it falls: across a block's end, a window's end, at
+    /// the text's ends, in a mapped text and in a string; a two-part time, or digits and
+    /// colons that are not one, are not.
+    #[test]
+    fn three_part_times_are_seen_across_blocks_and_windows() {
+        use std::io::Write;
+        let filler = "O\tsome label\t1\n".repeat(RELEASE_WINDOW / 15 + 40);
+        for (time, three) in [
+            ("1:02:03", true),
+            ("12:3", false),
+            (":1:2", false),
+            ("1::2", false),
+        ] {
+            for at in [
+                0,
+                LINE_BLOCK - 3,
+                LINE_BLOCK - 1,
+                RELEASE_WINDOW - 2,
+                filler.len(),
+            ] {
+                let mut text = filler.clone();
+                text.insert_str(at, &format!(" {time} "));
+                let string = Source::new("s", text.clone());
+                assert_eq!(string.may_have_three_part_time(), three, "{time} at {at}");
+                let mut file = tempfile::tempfile().expect("temporary file");
+                file.write_all(text.as_bytes()).expect("written");
+                // SAFETY: a temporary file no one else has.
+                let map = unsafe { memmap2::Mmap::map(&file) }.expect("mapped");
+                let slot = crate::source::MapSlot::take().expect("a slot");
+                let mapped = Source::from_map("m", map, slot);
+                assert!(mapped.text.is_mapped());
+                assert_eq!(mapped.may_have_three_part_time(), three, "{time} at {at}");
+            }
         }
     }
 

@@ -79,17 +79,33 @@ impl Drop for MapSlot {
 impl SourceText {
     /// The mapped file as text; `Err` gives the mapping back when it is not UTF-8 (the caller
     /// then makes an owned, lossily converted text and remembers where).
+    #[cfg(test)]
     pub fn mapped(map: memmap2::Mmap, slot: MapSlot) -> Result<SourceText, memmap2::Mmap> {
-        // Checked a window at a time, each window's pages handed back once checked, so that
-        // a gigabyte file is not all in memory before a command reads it.
+        SourceText::mapped_with(map, slot, |_, _| {})
+    }
+
+    /// [`SourceText::mapped`] that also shows `visit` each window of the file while its
+    /// pages are in memory: the whole mapping and the window's range, consecutive ranges of
+    /// [`CHECK_WINDOW`] bytes (a multiple of every block size a reader counts in) from the
+    /// start. The file is checked and read a window at a time, each window's pages handed back
+    /// once both are done, so that a gigabyte file is never all in memory before a command
+    /// reads it, and its pages are faulted in once, not once per first reading.
+    pub fn mapped_with(
+        map: memmap2::Mmap,
+        slot: MapSlot,
+        mut visit: impl FnMut(&[u8], Range<usize>),
+    ) -> Result<SourceText, memmap2::Mmap> {
         let mut start = 0;
         while start < map.len() {
-            // A window ends before a character's first byte, so the windows are UTF-8 when
-            // the whole is.
-            let stop = char_cut(&map, map.len().min(start + CHECK_WINDOW));
-            if !is_utf8(&map[start..stop]) {
+            let stop = map.len().min(start + CHECK_WINDOW);
+            // Checked from and to the first character starts at or after the window's ends,
+            // so the checked pieces are UTF-8 exactly when the whole is (the first piece from
+            // the file's first byte, whatever it is).
+            let from = if start == 0 { 0 } else { char_cut(&map, start) };
+            if !is_utf8(&map[from..char_cut(&map, stop)]) {
                 return Err(map);
             }
+            visit(&map, start..stop);
             release_pages(&map, start..stop);
             start = stop;
         }
@@ -175,8 +191,9 @@ fn page_size() -> usize {
     usize::try_from(size).unwrap_or(4096).max(1)
 }
 
-/// The bytes of a mapping checked to be UTF-8 before their pages are handed back.
-const CHECK_WINDOW: usize = 32 << 20;
+/// The bytes of a mapping checked to be UTF-8 (and shown to a reader) before their pages are
+/// handed back.
+pub const CHECK_WINDOW: usize = 32 << 20;
 
 /// Where to cut `bytes` at or just after `at` (before its end): before the first byte that
 /// starts a character, of the next four (at most three continuation bytes follow a
@@ -333,6 +350,41 @@ mod tests {
         cut.push(0xC3);
         cut.extend(b"bcd");
         assert!(SourceText::mapped(map(&cut), MapSlot::take().expect("a slot")).is_err());
+        // A continuation byte first in the file, and first in a window after a character's
+        // first byte of the window before.
+        for at in [0, CHECK_WINDOW] {
+            let mut bad = "a".repeat(CHECK_WINDOW + 9).into_bytes();
+            bad[at] = 0x80;
+            let mapped = SourceText::mapped(map(&bad), MapSlot::take().expect("a slot"));
+            assert!(mapped.is_err(), "continuation byte at {at}");
+        }
+    }
+
+    /// The windows shown to a reader are consecutive, of [`CHECK_WINDOW`] bytes, and cover the
+    /// file, whatever its characters across their ends.
+    #[test]
+    fn a_reader_sees_every_window_once() {
+        let mut text = "é".repeat(CHECK_WINDOW + 3).into_bytes();
+        text.push(b'z');
+        let mut seen = Vec::new();
+        let mapped = SourceText::mapped_with(
+            map(&text),
+            MapSlot::take().expect("a slot"),
+            |bytes, range| {
+                assert_eq!(bytes.len(), text.len());
+                seen.push(range);
+            },
+        );
+        assert!(mapped.is_ok());
+        let len = text.len();
+        assert_eq!(
+            seen,
+            vec![
+                0..CHECK_WINDOW,
+                CHECK_WINDOW..2 * CHECK_WINDOW,
+                2 * CHECK_WINDOW..len
+            ]
+        );
     }
 
     /// A released mapped text reads the same afterwards, in whole and in part.

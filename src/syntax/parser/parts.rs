@@ -39,7 +39,7 @@ impl Part {
 /// are parsed once more, on all cores, to count them, and each part carries the file's reading.
 pub fn split(source: &Source, target: usize) -> Vec<Part> {
     let mut parts = cut(source, target);
-    if parts.len() > 1 && has_three_part_time(source.text.as_bytes()) {
+    if parts.len() > 1 && source.may_have_three_part_time() {
         use rayon::prelude::*;
         let (two, three) = parts
             .par_iter()
@@ -96,24 +96,6 @@ fn cut(source: &Source, target: usize) -> Vec<Part> {
         notation: None,
     });
     parts
-}
-
-/// Whether the text has digits, a colon, digits, a colon and a digit anywhere: a three-part
-/// time, or something a line might hold besides (then the times are counted, which is always
-/// exact). One `memchr` pass over the colons.
-fn has_three_part_time(bytes: &[u8]) -> bool {
-    memchr::memchr_iter(b':', bytes).any(|colon| {
-        let digits = bytes[colon + 1..]
-            .iter()
-            .take_while(|b| b.is_ascii_digit())
-            .count();
-        let next = colon + 1 + digits;
-        colon > 0
-            && bytes[colon - 1].is_ascii_digit()
-            && digits > 0
-            && bytes.get(next) == Some(&b':')
-            && bytes.get(next + 1).is_some_and(u8::is_ascii_digit)
-    })
 }
 
 /// The first offset after `from` that starts an `O⇥` line right after a `//` line.
