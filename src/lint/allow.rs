@@ -52,6 +52,9 @@ pub struct Allow {
 /// come before the tree's first line (a later part of a file cut in parts).
 pub fn collect(syntax: &SyntaxFile, source: &Source, after_content: bool) -> Vec<Allow> {
     let mut allows = Vec::new();
+    if !syntax.keyed_comments {
+        return allows;
+    }
     let mut content = after_content;
     for line in &syntax.lines {
         let (key, value) = match line.kind {

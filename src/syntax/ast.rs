@@ -30,6 +30,9 @@ pub struct SyntaxFile {
     /// The 0-based index, in the whole source, of this tree's first line: not 0 when it is
     /// the tree of one part of a large file ([`crate::syntax::parser::split`]).
     pub first_line: usize,
+    /// Whether any comment line has a key (`# foon: allow ...`, `# Source: ...`): most parts of
+    /// a large network have none, and the allows need not be looked for line by line.
+    pub keyed_comments: bool,
     /// Per kind of tagged line (`O`, `S`, `M`): how many lines carry no id, and the first of
     /// them (counted as lines are made, so the id rules need not walk an unnumbered file).
     pub untagged: [(usize, Span); 3],

@@ -74,6 +74,7 @@ impl Parser<'_> {
         if self.text(first).starts_with('#') {
             let content = Span::new(first.start as usize, trimmed_end(tokens, span));
             let kind = self.comment(content);
+            self.keyed_comments |= matches!(kind, LineKind::Comment { key: Some(_), .. });
             return Line {
                 span,
                 newline,

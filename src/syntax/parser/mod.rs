@@ -86,6 +86,7 @@ fn parse_with(source: &Source, file_id: FileId, part: &Part, paths: Paths) -> Pa
         motions: Vec::with_capacity(lines / 12),
         numbered: false,
         untagged: [(0, Span::default()); 3],
+        keyed_comments: false,
         has_controls: paths == Paths::Slow || has_control_bytes(text),
         fast: paths == Paths::Fast,
     };
@@ -122,6 +123,8 @@ struct Parser<'a> {
     numbered: bool,
     /// Becomes [`SyntaxFile::untagged`].
     untagged: [(usize, Span); 3],
+    /// Becomes [`SyntaxFile::keyed_comments`].
+    keyed_comments: bool,
     /// Whether the text has any control byte at all: one vectorised scan of the file spares a
     /// scan of every token.
     has_controls: bool,
@@ -216,6 +219,7 @@ impl<'a> Parser<'a> {
             numbered: self.numbered,
             first_line: part.first_line,
             untagged: self.untagged,
+            keyed_comments: self.keyed_comments,
         }
     }
     fn push_fields(&mut self, fields: &[Field]) -> FieldRange {
