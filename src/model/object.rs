@@ -110,7 +110,8 @@ impl ObjectTable {
     }
 
     /// Interns the object of `label` and `states`; sorts and deduplicates `states` in place and
-    /// copies them only when the object is new.
+    /// moves them out (leaving the buffer empty, its room kept for the next object) only when
+    /// the object is new: moved, an ingredient list is not allocated and copied again.
     pub fn intern_parts(&mut self, label: Symbol, states: &mut Vec<State>) -> ObjectId {
         states.sort_unstable();
         states.dedup();
@@ -126,7 +127,7 @@ impl ObjectTable {
             hash,
             Object {
                 label,
-                states: states.as_slice().into(),
+                states: states.drain(..).collect(),
             },
         )
     }
