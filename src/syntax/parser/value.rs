@@ -35,9 +35,14 @@ impl Parser<'_> {
             };
             (!item.is_empty()).then(|| span.sub(1 + start + lead, 1 + start + lead + item.len()))
         };
+        // Whether any byte is one of these: a fold without an early exit, which the compiler
+        // vectorises (a byte-at-a-time search with a branch a byte was a tenth of parsing).
+        let any = |bytes: &[u8], of: fn(u8) -> bool| bytes.iter().fold(false, |f, &b| f | of(b));
         let is_bracket = |b: u8| matches!(b, b'[' | b']' | b'{' | b'}');
         if bytes[0] == b'[' {
-            if inner.bytes().any(|b| is_bracket(b) || b == b',') {
+            if any(inner.as_bytes(), |b| {
+                matches!(b, b'[' | b']' | b'{' | b'}' | b',')
+            }) {
                 return None;
             }
             return Some(StateValue::Object {
@@ -45,22 +50,20 @@ impl Parser<'_> {
                 inner: trimmed(0, inner.len())?,
             });
         }
-        // One pass over the bytes: no bracket inside, and each item pushed as its comma is
-        // found, straight into the file's span list (taken back if the value is not plain).
+        if any(inner.as_bytes(), is_bracket) {
+            return None;
+        }
+        // Each item pushed as its comma is found, straight into the file's span list (taken
+        // back if the value is not plain).
         let first = self.spans.len();
         let mut start = 0;
-        for (i, b) in inner.bytes().enumerate().chain([(inner.len(), b',')]) {
-            let item = match b {
-                b',' => trimmed(start, i),
-                b if is_bracket(b) => None,
-                _ => continue,
-            };
-            let Some(item) = item else {
+        for comma in memchr::memchr_iter(b',', inner.as_bytes()).chain([inner.len()]) {
+            let Some(item) = trimmed(start, comma) else {
                 self.spans.truncate(first);
                 return None;
             };
             self.spans.push(item);
-            start = i + 1;
+            start = comma + 1;
         }
         let items = SpanList {
             start: first as u32,
