@@ -1,7 +1,7 @@
 //! Source files and positions: the one module every stage shares for turning byte offsets into
 //! lines and columns.
 
-mod text;
+pub(crate) mod text;
 
 use std::ops::Range;
 pub use text::{MapSlot, SourceText};
@@ -401,6 +401,7 @@ mod line_index_tests {
     /// whole text counted at once.
     #[test]
     fn a_mapped_text_is_indexed_as_a_string() {
+        let _mappings = crate::source::text::tests::large_mappings();
         use std::io::Write;
         let line = "O\tsome label\t1\n";
         let text = line.repeat(RELEASE_WINDOW / line.len() * 2 + 3) + "end";
@@ -424,6 +425,7 @@ mod line_index_tests {
     /// colons that are not one, are not.
     #[test]
     fn three_part_times_are_seen_across_blocks_and_windows() {
+        let _mappings = crate::source::text::tests::large_mappings();
         use std::io::Write;
         let filler = "O\tsome label\t1\n".repeat(RELEASE_WINDOW / 15 + 40);
         for (time, three) in [

@@ -297,7 +297,7 @@ impl PartialEq<SourceText> for String {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use std::io::Write;
 
@@ -332,6 +332,7 @@ mod tests {
     /// end, is not.
     #[test]
     fn a_mapping_is_checked_across_windows() {
+        let _mappings = large_mappings();
         let mut text = "é".repeat(CHECK_WINDOW / 2 + 7).into_bytes();
         text.insert(0, b'a');
         assert!(SourceText::mapped(map(&text), MapSlot::take().expect("a slot")).is_ok());
@@ -364,6 +365,7 @@ mod tests {
     /// file, whatever its characters across their ends.
     #[test]
     fn a_reader_sees_every_window_once() {
+        let _mappings = large_mappings();
         let mut text = "é".repeat(CHECK_WINDOW + 3).into_bytes();
         text.push(b'z');
         let mut seen = Vec::new();
@@ -390,6 +392,7 @@ mod tests {
     /// A released mapped text reads the same afterwards, in whole and in part.
     #[test]
     fn released_text_reads_back_the_same() {
+        let _mappings = large_mappings();
         let content: String = (0..200_000).map(|i| format!("O\tlabel {i}\t1\n")).collect();
         let text = SourceText::mapped(map(content.as_bytes()), MapSlot::take().expect("a slot"))
             .expect("UTF-8");
@@ -402,6 +405,17 @@ mod tests {
         text.release(text.len()..text.len() + 10);
         assert_eq!(text[100_000..100_100], content[100_000..100_100]);
         assert_eq!(text.clone().into_string(), content);
+    }
+
+    /// Held by the tests of this crate that map many MiB: the page test below counts the
+    /// whole process's resident file pages, which the others' mappings would change under it.
+    pub(crate) static LARGE_MAPPINGS: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+    /// Takes [`LARGE_MAPPINGS`] (a test that panicked while holding it does not poison the rest).
+    pub(crate) fn large_mappings() -> std::sync::MutexGuard<'static, ()> {
+        LARGE_MAPPINGS
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 
     /// The process's resident pages of mapped files, in KiB (Linux's `RssFile`).
@@ -426,6 +440,7 @@ mod tests {
     /// Releasing is what makes mapping worth it: the pages read leave the process.
     #[test]
     fn released_pages_leave_the_process() {
+        let _mappings = large_mappings();
         let content = "O\tegg\t1\n".repeat(5 << 20);
         let text = SourceText::mapped(map(content.as_bytes()), MapSlot::take().expect("a slot"))
             .expect("UTF-8");

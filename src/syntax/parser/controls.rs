@@ -1,5 +1,6 @@
 //! Characters that do not belong in FOON text: control characters and a lone carriage return.
-//! One scan of the whole text decides whether any token needs a look at all.
+//! A line with one never reads as plain (the first byte of each is a mark, [`super::marks`]),
+//! so only the tokens of lines read token by token are looked at.
 
 use super::{Parser, Tokens};
 use crate::diagnostic::{Edit, Fix};
@@ -21,7 +22,9 @@ impl Parser<'_> {
                 ));
                 continue;
             }
-            if token != LineToken::Text || !self.has_controls {
+            // Only a line the parser reads token by token gets here, and every line with a
+            // control character does (its first byte is a mark, `super::marks`).
+            if token != LineToken::Text {
                 continue;
             }
             let text = self.text(span);
@@ -58,50 +61,4 @@ pub(super) fn is_reported_control(c: char) -> bool {
             c,
             '\u{061c}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}'
         )
-}
-
-/// Whether `bytes` has a character [`is_reported_control`] accepts, other than TAB, LF and CR.
-/// The ASCII test is branch-free over blocks, so the compiler vectorises it (a byte-at-a-time
-/// scan was a quarter of parsing); the others are found from their UTF-8 lead bytes (0xC2 for
-/// C1, 0xD8 for U+061C, 0xE2 for the rest) with `memchr`.
-pub(super) fn has_control_bytes(bytes: &[u8]) -> bool {
-    let control = |b: u8| (b < 0x20) & (b != b'\t') & (b != b'\n') & (b != b'\r') | (b == 0x7f);
-    let ascii = bytes
-        .chunks(256)
-        .any(|block| block.iter().fold(false, |found, &b| found | control(b)));
-    ascii
-        || memchr::memchr3_iter(0xc2, 0xd8, 0xe2, bytes).any(|at| {
-            let next = |i: usize| bytes.get(at + i).copied().unwrap_or(0);
-            match bytes[at] {
-                0xc2 => (0x80..=0x9f).contains(&next(1)),
-                0xd8 => next(1) == 0x9c,
-                _ => matches!(
-                    (next(1), next(2)),
-                    (0x80, 0x8e | 0x8f | 0xaa..=0xae) | (0x81, 0xa6..=0xa9)
-                ),
-            }
-        })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The byte scan against the character test, over every character that has a lead byte
-    /// the scan looks at, and the ASCII range.
-    #[test]
-    fn the_byte_scan_finds_exactly_the_reported_characters() {
-        let candidates = (0u32..0x80)
-            .chain(0x80..0x800)
-            .chain(0x600..0x700)
-            .chain(0x2000..0x3000);
-        for code in candidates {
-            let Some(c) = char::from_u32(code) else {
-                continue;
-            };
-            let text = format!("a{c}b");
-            let expected = is_reported_control(c) && !matches!(c, '\t' | '\n' | '\r');
-            assert_eq!(has_control_bytes(text.as_bytes()), expected, "U+{code:04X}");
-        }
-    }
 }

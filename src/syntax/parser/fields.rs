@@ -13,15 +13,16 @@ impl Parser<'_> {
     /// TABs, none with spaces at either end, no `\r` or control character, not a comment. For
     /// it, splitting at the TABs gives what the token-level [`split_fields`] gives, at a
     /// fraction of the cost. `None` for any other line. `tabs` are the line's TABs (offsets in
-    /// the text) and `no_return` says that its content holds no `\r`: the file reader finds
-    /// both for all lines in one scan, so the line's other bytes are never looked at.
+    /// the text) and `only_tabs` says that its content holds no other mark (`\r`, control
+    /// character, see [`super::marks`]): the file reader finds both for all lines in one scan,
+    /// so the line's other bytes are never looked at.
     pub(super) fn plain_fields(
         &mut self,
         content: Span,
         tabs: &[usize],
-        no_return: bool,
+        only_tabs: bool,
     ) -> Option<FieldRange> {
-        if self.has_controls || !self.fast || !no_return {
+        if !self.fast || !only_tabs {
             return None;
         }
         let text = self.source.text.as_bytes();

@@ -28,7 +28,6 @@ use crate::diagnostic::Diagnostic;
 use crate::rule::Rule;
 use crate::source::{FileId, Source, Span};
 use crate::syntax::rules::F108;
-use controls::has_control_bytes;
 use logos::Logos;
 use units::UnitGrouper;
 
@@ -68,7 +67,6 @@ enum Paths {
 
 fn parse_with(source: &Source, file_id: FileId, part: &Part, paths: Paths) -> Parsed {
     let range = part.bytes.clone();
-    let text = &source.text.as_bytes()[range.clone()];
     // About 19 bytes a line in real networks: room enough that the lists seldom grow.
     let lines = if range.len() == source.text.len() {
         source.line_count()
@@ -87,7 +85,6 @@ fn parse_with(source: &Source, file_id: FileId, part: &Part, paths: Paths) -> Pa
         numbered: false,
         untagged: [(0, Span::default()); 3],
         keyed_comments: false,
-        has_controls: paths == Paths::Slow || has_control_bytes(text),
         fast: paths == Paths::Fast,
     };
     let bad_bytes = source
@@ -125,9 +122,6 @@ struct Parser<'a> {
     untagged: [(usize, Span); 3],
     /// Becomes [`SyntaxFile::keyed_comments`].
     keyed_comments: bool,
-    /// Whether the text has any control byte at all: one vectorised scan of the file spares a
-    /// scan of every token.
-    has_controls: bool,
     /// Whether the fast paths are on ([`parse_without_fast_paths`] turns them off).
     fast: bool,
 }
@@ -160,8 +154,9 @@ impl<'a> Parser<'a> {
         // A unit is rarely under eight lines: enough room that the list seldom grows.
         grouper.units.reserve(lines.capacity() / 8);
         let mut tokens: Tokens = Vec::with_capacity(16);
-        // The TABs, line ends and `\r`s of the whole part, found by one vectorised scan: a
-        // plain line is split at its TABs without looking at its other bytes.
+        // The marks of the whole part (TABs, line ends, `\r`s, control characters), found by
+        // one vectorised scan: a plain line is split at its TABs without looking at its other
+        // bytes.
         let mut marks = marks::Marks::new(&bytes[start..]).map(|i| i + start);
         // Reused for every line (a plain `Vec`: a small vector's push and reads branch on
         // where its items are, and this is pushed to for every field of every line).
@@ -169,12 +164,14 @@ impl<'a> Parser<'a> {
         let mut line_start = start;
         while line_start < text.len() {
             tabs.clear();
-            let mut returns = 0;
+            // Marks other than TABs and the line feed: `\r`s, control characters, the first
+            // bytes of some characters.
+            let mut others = 0;
             let newline = loop {
                 match marks.next() {
                     Some(i) if bytes[i] == b'\n' => break Some(i),
                     Some(i) if bytes[i] == b'\t' => tabs.push(i),
-                    Some(_) => returns += 1,
+                    Some(_) => others += 1,
                     None => break None,
                 }
             };
@@ -188,8 +185,9 @@ impl<'a> Parser<'a> {
             };
             let content = Span::new(line_start, content_end);
             let newline = Span::new(content_end, next);
-            let no_return = returns == usize::from(crlf);
-            let line = match self.plain_fields(content, &tabs, no_return) {
+            // Only the `\r` of a `\r\n`, if any.
+            let only_tabs = others == usize::from(crlf);
+            let line = match self.plain_fields(content, &tabs, only_tabs) {
                 Some(fields) => self.fields_line(content, newline, Separator::Tabs, fields),
                 None => {
                     tokens.clear();
