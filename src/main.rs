@@ -13,6 +13,26 @@ use std::process::ExitCode;
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
+/// mimalloc's `mi_option_purge_delay` (its place in `mi_option_e` of the mimalloc 3 that
+/// libmimalloc-sys builds; the crate names no constant for it). A test holds it to its default.
+const PURGE_DELAY: libmimalloc_sys::mi_option_t = 15;
+
+/// How long freed memory is kept before it is handed back to the system, in milliseconds.
+/// mimalloc keeps it for a second, and the parts a command reads on all cores are freed on the
+/// thread that absorbs them, so a second of a large file's freed parts stayed resident: a
+/// quarter of a second took 8–12% off the peaks of lint and merge of a 289 MB network
+/// (lint 488–533 MiB to 431–463 MiB) for 0.2–0.4 s more of system time. Immediate purging
+/// costs seconds of system time. `MIMALLOC_PURGE_DELAY` in the environment still decides.
+const PURGE_DELAY_MS: std::ffi::c_long = 250;
+
+/// Sets the allocator's options, unless the environment sets them.
+fn configure_allocator() {
+    if std::env::var_os("MIMALLOC_PURGE_DELAY").is_none() {
+        // SAFETY: the call stores an option's value; mimalloc reads it when it next purges.
+        unsafe { libmimalloc_sys::mi_option_set(PURGE_DELAY, PURGE_DELAY_MS) }
+    }
+}
+
 #[derive(Parser)]
 #[command(
     name = "foon",
@@ -49,6 +69,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    configure_allocator();
     let cli = Cli::parse();
     // Without it an interrupted write leaves its temporary file behind; the write itself is
     // still atomic, so a failure here only loses that clean-up.
@@ -83,5 +104,26 @@ fn main() -> ExitCode {
             ));
             ExitCode::from(Status::Usage.code())
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The option set is the purge delay: its default is mimalloc 3's second, and setting it
+    /// reads back.
+    #[test]
+    fn the_purge_delay_is_the_option_set() {
+        if std::env::var_os("MIMALLOC_PURGE_DELAY").is_some() {
+            eprintln!("MIMALLOC_PURGE_DELAY is set; skipping");
+            return;
+        }
+        // SAFETY: reading and storing an option's value.
+        let before = unsafe { libmimalloc_sys::mi_option_get(PURGE_DELAY) };
+        assert_eq!(before, 1000, "mi_option_purge_delay's default");
+        configure_allocator();
+        let after = unsafe { libmimalloc_sys::mi_option_get(PURGE_DELAY) };
+        assert_eq!(after, PURGE_DELAY_MS);
     }
 }
