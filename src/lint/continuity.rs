@@ -48,8 +48,9 @@ pub struct Steps {
 pub fn steps(input: &FileInput, prints: &mut Fingerprinter) -> Steps {
     let mut motions: FxHashMap<Symbol, u32> = FxHashMap::default();
     let mut steps = Steps::default();
-    for unit in input.model_units() {
-        let (step, outputs) = prints.step(unit);
+    for &index in input.units.iter().flatten() {
+        let unit = &input.network.units[index];
+        let (step, outputs) = prints.step(index);
         let next = motions.len() as u32;
         let motion = *motions.entry(unit.motion.label).or_insert_with(|| {
             let label = input.network.symbols.resolve(unit.motion.label);

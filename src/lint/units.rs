@@ -61,7 +61,8 @@ pub fn prints(input: &FileInput, prints: &mut Fingerprinter) -> Vec<Print> {
         .iter()
         .zip(input.units)
         .filter_map(|(syntax, model)| {
-            let unit = &input.network.units[(*model)?];
+            let index = (*model)?;
+            let unit = &input.network.units[index];
             // Each line's span starts at its first byte: only the end needs its line ending.
             let lines = match syntax.terminator.and_then(|t| lines.get(t)) {
                 Some(t) if !t.newline.is_empty() => {
@@ -71,7 +72,7 @@ pub fn prints(input: &FileInput, prints: &mut Fingerprinter) -> Vec<Print> {
                 None => input.whole_lines(unit.origin.span),
             };
             Some(Print {
-                print: prints.unit(unit),
+                print: prints.unit(index),
                 motion: unit.motion.span,
                 lines,
             })

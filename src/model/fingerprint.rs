@@ -4,7 +4,8 @@
 //!
 //! Equal units (same motion label, same input and output objects as multisets, objects equal
 //! by label and state set) always get equal fingerprints. Unequal units get equal ones only by
-//! a collision of XXH3-128, about n²/2¹²⁹ for n units: 3·10⁻²⁷ for a million.
+//! a collision of XXH3-128, about n²/2¹²⁹ for n units: 3·10⁻²⁷ for a million (a unit's is taken of
+//! its step's and its outputs' fingerprints, so a few times that).
 
 use super::interner::Symbol;
 use super::network::Network;
@@ -21,6 +22,9 @@ type Buffer = SmallVec<[u8; 256]>;
 /// once.
 pub struct Fingerprinter<'a> {
     network: &'a Network,
+    /// [`Fingerprinter::step`] of each unit, by its index in the network: a part's units are
+    /// fingerprinted as steps (F504) and as wholes (F503), the second from the first.
+    steps: Vec<Option<(u128, u128)>>,
     objects: Vec<Option<u128>>,
     /// [`label_print`] of each symbol, by symbol.
     symbols: Vec<Option<u128>>,
@@ -30,6 +34,7 @@ impl<'a> Fingerprinter<'a> {
     pub fn new(network: &'a Network) -> Fingerprinter<'a> {
         Fingerprinter {
             network,
+            steps: vec![None; network.units.len()],
             objects: vec![None; network.objects.len()],
             symbols: vec![None; network.symbols.len()],
         }
@@ -41,31 +46,25 @@ impl<'a> Fingerprinter<'a> {
         *slot.get_or_insert_with(|| label_print(self.network.symbols.resolve(symbol)))
     }
 
-    /// The fingerprint of a unit's key ([`FunctionalUnit::key`]).
-    pub fn unit(&mut self, unit: &FunctionalUnit) -> u128 {
-        let (inputs, outputs) = self.sides(unit);
-        let mut bytes = Buffer::new();
-        bytes.extend_from_slice(&self.symbol(unit.motion.label).to_le_bytes());
-        bytes.extend_from_slice(&(inputs.len() as u64).to_le_bytes());
-        for part in inputs.iter().chain(&outputs) {
-            bytes.extend_from_slice(&part.to_le_bytes());
-        }
+    /// The fingerprint of the key ([`FunctionalUnit::key`]) of the network's unit `index`:
+    /// of its step's and its outputs' fingerprints, which together are the key (the motion,
+    /// the inputs and the outputs, each side a multiset).
+    pub fn unit(&mut self, index: usize) -> u128 {
+        let (step, made) = self.step(index);
+        let mut bytes = [0u8; 32];
+        bytes[..16].copy_from_slice(&step.to_le_bytes());
+        bytes[16..].copy_from_slice(&made.to_le_bytes());
         xxh3_128(&bytes)
     }
 
-    /// The fingerprints of a unit's inputs and of its outputs, each side sorted (multisets:
-    /// sorted by fingerprint, as the key sorts by id).
-    fn sides(&mut self, unit: &FunctionalUnit) -> (SmallVec<[u128; 8]>, SmallVec<[u128; 8]>) {
-        let mut inputs: SmallVec<[u128; 8]> = unit.input_ids().map(|o| self.object(o)).collect();
-        let mut outputs: SmallVec<[u128; 8]> = unit.output_ids().map(|o| self.object(o)).collect();
-        inputs.sort_unstable();
-        outputs.sort_unstable();
-        (inputs, outputs)
-    }
-
-    /// The fingerprints of a unit's step (its motion and its inputs as a multiset) and of its
-    /// outputs (a multiset): two units with the same step and other outputs conflict (F504).
-    pub fn step(&mut self, unit: &FunctionalUnit) -> (u128, u128) {
+    /// The fingerprints of the step of the network's unit `index` (its motion and its inputs
+    /// as a multiset) and of its outputs (a multiset): two units with the same step and other
+    /// outputs conflict (F504). Computed once per unit.
+    pub fn step(&mut self, index: usize) -> (u128, u128) {
+        if let Some(known) = self.steps[index] {
+            return known;
+        }
+        let unit: &FunctionalUnit = &self.network.units[index];
         let (inputs, outputs) = self.sides(unit);
         let mut step = Buffer::new();
         step.extend_from_slice(&self.symbol(unit.motion.label).to_le_bytes());
@@ -76,7 +75,19 @@ impl<'a> Fingerprinter<'a> {
         for part in &outputs {
             made.extend_from_slice(&part.to_le_bytes());
         }
-        (xxh3_128(&step), xxh3_128(&made))
+        let prints = (xxh3_128(&step), xxh3_128(&made));
+        self.steps[index] = Some(prints);
+        prints
+    }
+
+    /// The fingerprints of a unit's inputs and of its outputs, each side sorted (multisets:
+    /// sorted by fingerprint, as the key sorts by id).
+    fn sides(&mut self, unit: &FunctionalUnit) -> (SmallVec<[u128; 8]>, SmallVec<[u128; 8]>) {
+        let mut inputs: SmallVec<[u128; 8]> = unit.input_ids().map(|o| self.object(o)).collect();
+        let mut outputs: SmallVec<[u128; 8]> = unit.output_ids().map(|o| self.object(o)).collect();
+        inputs.sort_unstable();
+        outputs.sort_unstable();
+        (inputs, outputs)
     }
 
     /// An object's fingerprint: its label and its state set (states sorted by fingerprint, so
