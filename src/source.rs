@@ -260,10 +260,8 @@ impl LineBlocks {
         use rayon::prelude::*;
         let block = |(index, block): (usize, &[u8])| {
             let start = range.start + index * LINE_BLOCK;
-            let colons = memchr::memchr_iter(b':', block).map(|colon| start + colon);
-            let three = colons
-                .into_iter()
-                .any(|colon| three_part_time_at(text, colon));
+            let three = memchr::memchr_iter(b':', block)
+                .any(|colon| three_part_time_at(text, start + colon));
             let newlines = memchr::memchr_iter(b'\n', block).count() as u32;
             (newlines, three)
         };
@@ -397,20 +395,20 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceDb {
 mod line_index_tests {
     use super::{LINE_BLOCK, Source, text::CHECK_WINDOW as RELEASE_WINDOW};
 
+    /// A source of `text` mapped from a temporary file.
+    fn mapped_source(text: &str) -> Source {
+        let map = crate::source::text::tests::map(text.as_bytes());
+        Source::from_map("m", map, crate::source::MapSlot::take().expect("a slot"))
+    }
+
     /// A mapped text's lines are counted a window at a time: the index is the one of the
     /// whole text counted at once.
     #[test]
     fn a_mapped_text_is_indexed_as_a_string() {
         let _mappings = crate::source::text::tests::large_mappings();
-        use std::io::Write;
         let line = "O\tsome label\t1\n";
         let text = line.repeat(RELEASE_WINDOW / line.len() * 2 + 3) + "end";
-        let mut file = tempfile::tempfile().expect("temporary file");
-        file.write_all(text.as_bytes()).expect("written");
-        // SAFETY: a temporary file no one else has.
-        let map = unsafe { memmap2::Mmap::map(&file) }.expect("mapped");
-        let slot = crate::source::MapSlot::take().expect("a slot");
-        let mapped = Source::from_map("m", map, slot);
+        let mapped = mapped_source(&text);
         assert!(mapped.text.is_mapped());
         let string = Source::new("s", text.clone());
         assert_eq!(mapped.line_count(), string.line_count());
@@ -426,7 +424,6 @@ mod line_index_tests {
     #[test]
     fn three_part_times_are_seen_across_blocks_and_windows() {
         let _mappings = crate::source::text::tests::large_mappings();
-        use std::io::Write;
         let filler = "O\tsome label\t1\n".repeat(RELEASE_WINDOW / 15 + 40);
         for (time, three) in [
             ("1:02:03", true),
@@ -445,12 +442,7 @@ mod line_index_tests {
                 text.insert_str(at, &format!(" {time} "));
                 let string = Source::new("s", text.clone());
                 assert_eq!(string.may_have_three_part_time(), three, "{time} at {at}");
-                let mut file = tempfile::tempfile().expect("temporary file");
-                file.write_all(text.as_bytes()).expect("written");
-                // SAFETY: a temporary file no one else has.
-                let map = unsafe { memmap2::Mmap::map(&file) }.expect("mapped");
-                let slot = crate::source::MapSlot::take().expect("a slot");
-                let mapped = Source::from_map("m", map, slot);
+                let mapped = mapped_source(&text);
                 assert!(mapped.text.is_mapped());
                 assert_eq!(mapped.may_have_three_part_time(), three, "{time} at {at}");
             }

@@ -301,7 +301,8 @@ pub(crate) mod tests {
     use super::*;
     use std::io::Write;
 
-    fn map(bytes: &[u8]) -> memmap2::Mmap {
+    /// A mapping of a temporary file holding `bytes`.
+    pub(crate) fn map(bytes: &[u8]) -> memmap2::Mmap {
         let mut file = tempfile::tempfile().expect("temporary file");
         file.write_all(bytes).expect("written");
         // SAFETY: a temporary file no one else has.
